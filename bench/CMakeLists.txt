@@ -1,0 +1,1 @@
+# bench: targets are added here (see cmake/felis_helpers.cmake for felis_library / felis_test).
