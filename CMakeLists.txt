@@ -19,7 +19,7 @@ option(FELIS_BUILD_BENCH "Build the Google Benchmark suite" ON)
 include(cmake/felis_helpers.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(Bullet REQUIRED)
+# Bullet: the double-precision build, linked in engine/body only (see engine/body/CMakeLists.txt).
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)

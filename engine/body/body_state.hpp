@@ -1,4 +1,5 @@
-// A Bullet-free snapshot of where every body part is: what the renderer draws and the recorder logs.
+// A Bullet-free snapshot of where every body part is: what the renderer draws and the recorder
+// logs.
 #pragma once
 
 #include <array>
@@ -11,9 +12,10 @@ enum class ShapeKind { box, capsule, sphere };
 // One drawable/collidable primitive in world coordinates.
 struct ShapePose {
   ShapeKind kind = ShapeKind::box;
-  std::array<double, 3> size{0, 0, 0};  // box: edge lengths; capsule: {radius, length between cap
-                                        // centres, 0} along the local z axis; sphere: {radius, 0, 0}
-  std::array<double, 3> position{0, 0, 0};     // m, world
+  std::array<double, 3> size{0, 0,
+                             0};  // box: edge lengths; capsule: {radius, length between cap
+                                  // centres, 0} along the local z axis; sphere: {radius, 0, 0}
+  std::array<double, 3> position{0, 0, 0};        // m, world
   std::array<double, 4> orientation{0, 0, 0, 1};  // quaternion x, y, z, w (local -> world)
   int part = 0;  // 0 torso, 1 + 3*leg + k for leg segment k, 13 + leg for a foot pad
 };

@@ -1,12 +1,15 @@
 // Plain description of the cat's body: what engine/body builds in Bullet.
-// The engine never parses YAML: scenarios/model_loader fills these structs from configs/models/*.yaml.
+// The engine never parses YAML: scenarios/model_loader fills these structs from
+// configs/models/*.yaml.
 //
 // Frames and signs (see docs/model.md, "Body"):
 //  - world: x forward, y left, z up; gravity along -z.
-//  - every joint is a sagittal hinge about the +y axis of its parent segment. A positive joint angle
-//    rotates the child so that its distal end moves backward (-x) when the leg hangs down; joint angles
-//    are zero when every segment of the leg hangs straight down (-z).
-//  - a segment is a capsule from its proximal joint to its distal joint (the next joint, or the foot).
+//  - every joint is a sagittal hinge about the +y axis of its parent segment. A positive joint
+//  angle
+//    rotates the child so that its distal end moves backward (-x) when the leg hangs down; joint
+//    angles are zero when every segment of the leg hangs straight down (-z).
+//  - a segment is a capsule from its proximal joint to its distal joint (the next joint, or the
+//  foot).
 #pragma once
 
 #include <array>
@@ -27,26 +30,26 @@ struct SegmentSpec {
 
 // The hinge at the proximal end of a segment.
 struct JointSpec {
-  std::string name;        // e.g. "hip"
-  double lower = 0.0;      // rad, soft limit: a restoring torque acts below it
-  double upper = 0.0;      // rad, soft limit: a restoring torque acts above it
-  double reference = 0.0;  // rad, angle in the reference standing posture
+  std::string name;              // e.g. "hip"
+  double lower = 0.0;            // rad, soft limit: a restoring torque acts below it
+  double upper = 0.0;            // rad, soft limit: a restoring torque acts above it
+  double reference = 0.0;        // rad, angle in the reference standing posture
   double limit_stiffness = 2.0;  // N m / rad beyond a limit
   double limit_damping = 0.02;   // N m s / rad beyond a limit (only while moving further out)
 };
 
 struct LegSpec {
-  std::string name;               // LF, RF, LH, RH
-  bool forelimb = false;          // shoulder/elbow/wrist (true) or hip/knee/ankle (false)
-  Vec3 attachment{0.0, 0.0, 0.0}; // m, proximal joint position in the torso frame
+  std::string name;                // LF, RF, LH, RH
+  bool forelimb = false;           // shoulder/elbow/wrist (true) or hip/knee/ankle (false)
+  Vec3 attachment{0.0, 0.0, 0.0};  // m, proximal joint position in the torso frame
   std::array<SegmentSpec, 3> segments;
   std::array<JointSpec, 3> joints;  // joints[k] is the proximal hinge of segments[k]
   double foot_radius = 0.01;        // m, sphere at the distal end of the last segment (contact pad)
 };
 
-// Passive knee–ankle compliance of each hindlimb (paper III-A, "pantograph-like"): a torsional spring
-// on q = knee + ankle, so the foot keeps its orientation relative to the thigh. Generalised torque
-// -k (q - q_ref) - d dq/dt acts on both knee and ankle.
+// Passive knee–ankle compliance of each hindlimb (paper III-A, "pantograph-like"): a torsional
+// spring on q = knee + ankle, so the foot keeps its orientation relative to the thigh. Generalised
+// torque -k (q - q_ref) - d dq/dt acts on both knee and ankle.
 struct KneeAnkleCouplingSpec {
   bool enabled = true;
   double stiffness = 1.0;  // N m / rad
@@ -69,14 +72,14 @@ struct ModelSpec {
 
 // The physics world an episode runs in.
 struct WorldSpec {
-  double timestep = 0.001;     // s, physics step
-  double gravity = 9.81;       // m/s^2, along -z
-  double friction = 0.9;       // ground friction coefficient
-  double slope = 0.0;          // rad, ground pitched about y; positive = uphill along +x
-  int solver_iterations = 10;  // Bullet constraint solver iterations
-  double linear_damping = 0.0;   // Bullet multibody base damping (Bullet's default is 0.04)
+  double timestep = 0.001;      // s, physics step
+  double gravity = 9.81;        // m/s^2, along -z
+  double friction = 0.9;        // ground friction coefficient
+  double slope = 0.0;           // rad, ground pitched about y; positive = uphill along +x
+  int solver_iterations = 10;   // Bullet constraint solver iterations
+  double linear_damping = 0.0;  // Bullet multibody base damping (Bullet's default is 0.04)
   double angular_damping = 0.0;
-  double drop_height = 0.0;    // m, start this far above the reference standing height
+  double drop_height = 0.0;  // m, start this far above the reference standing height
 };
 
 // Index helpers for the fixed layout: 4 legs x 3 joints, joint index = 3 * leg + k.
@@ -87,6 +90,14 @@ enum Leg : int { LF = 0, RF = 1, LH = 2, RH = 3 };
 constexpr std::array<const char*, 4> kLegNames{"LF", "RF", "LH", "RH"};
 constexpr std::array<const char*, 3> kForelimbJointNames{"shoulder", "elbow", "wrist"};
 constexpr std::array<const char*, 3> kHindlimbJointNames{"hip", "knee", "ankle"};
+// Position of the distal end (foot pad centre) of a leg in the torso frame, torso level, for the
+// given three joint angles (forward kinematics of the planar chain).
+Vec3 distal_offset(const LegSpec& leg, const std::array<double, 3>& joint_angles);
+
+// Torso COM height above flat ground at which the lowest foot pad just touches it, in the reference
+// posture with the torso level.
+double standing_torso_height(const ModelSpec& model);
+
 inline bool is_forelimb(int leg) { return leg == LF || leg == RF; }
 inline const char* joint_name(int leg, int k) {
   return is_forelimb(leg) ? kForelimbJointNames[k] : kHindlimbJointNames[k];

@@ -1,1 +1,2 @@
-# engine/sim: targets are added here (see cmake/felis_helpers.cmake for felis_library / felis_test).
+# engine/sim: one episode (body + muscles + controller + recorder + metrics).
+include(fitness.cmake OPTIONAL)

@@ -1,0 +1,320 @@
+#include "engine/body/cat_body.hpp"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace felis::body {
+namespace {
+
+// Collision groups: the animal collides with the ground only (no self-collision: the legs are
+// sagittal and the paper's model has none).
+constexpr int kBodyGroup = 1 << 6;
+constexpr int kGroundGroup = 1 << 7;
+// A manifold point counts as touching when closer than this (m).
+constexpr double kTouchDistance = 1e-3;
+
+btVector3 to_bt(const Vec3& v) { return btVector3(v[0], v[1], v[2]); }
+Vec3 from_bt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
+// Solid cylinder of the capsule's length and radius: a close, simple inertia for a limb segment.
+btVector3 segment_inertia(const SegmentSpec& s) {
+  const double transverse = s.mass * (3.0 * s.radius * s.radius + s.length * s.length) / 12.0;
+  const double axial = 0.5 * s.mass * s.radius * s.radius;
+  return btVector3(transverse, transverse, axial);
+}
+
+btVector3 box_inertia(double mass, const Vec3& size) {
+  return btVector3(mass * (size[1] * size[1] + size[2] * size[2]) / 12.0,
+                   mass * (size[0] * size[0] + size[2] * size[2]) / 12.0,
+                   mass * (size[0] * size[0] + size[1] * size[1]) / 12.0);
+}
+
+void validate(const ModelSpec& model, const WorldSpec& world) {
+  if (!(model.torso.mass > 0.0)) throw std::invalid_argument("torso mass must be > 0");
+  for (const LegSpec& leg : model.legs)
+    for (const SegmentSpec& s : leg.segments)
+      if (!(s.mass > 0.0) || !(s.length > 0.0) || !(s.radius > 0.0))
+        throw std::invalid_argument("segment " + leg.name + "." + s.name +
+                                    ": mass, length and radius must be > 0");
+  if (!(world.timestep > 0.0)) throw std::invalid_argument("timestep must be > 0");
+}
+
+// Restoring torque of a soft joint limit: a spring beyond the limit, damped only while the joint
+// moves further out (so it does not stick to the limit on the way back).
+double soft_limit_torque(const JointSpec& joint, double angle, double velocity) {
+  if (angle > joint.upper) {
+    const double damping = velocity > 0.0 ? joint.limit_damping * velocity : 0.0;
+    return -joint.limit_stiffness * (angle - joint.upper) - damping;
+  }
+  if (angle < joint.lower) {
+    const double damping = velocity < 0.0 ? joint.limit_damping * velocity : 0.0;
+    return -joint.limit_stiffness * (angle - joint.lower) - damping;
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+struct CatBody::Impl {
+  ModelSpec model;
+  WorldSpec world;
+  double reference_height = 0.0;
+
+  // Bullet objects, destroyed in reverse order of creation.
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld dynamics{&dispatcher, &broadphase, &solver, &collision_config};
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::unique_ptr<btRigidBody> ground;
+  std::unique_ptr<btMultiBody> multibody;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // [0] torso, then links
+
+  std::array<double, kNumJoints> actuator_torque{};
+  std::array<double, kNumJoints> passive_torque{};
+  Sensors sensors;
+
+  Impl(const ModelSpec& m, const WorldSpec& w) : model(m), world(w) {
+    validate(model, world);
+    reference_height = standing_torso_height(model);
+    dynamics.setGravity(btVector3(0, 0, -world.gravity));
+    dynamics.getSolverInfo().m_numIterations = world.solver_iterations;
+    build_ground();
+    build_cat();
+    refresh_sensors(/*previous_velocity=*/{0, 0, 0}, /*first=*/true);
+  }
+
+  ~Impl() {
+    for (auto& c : colliders) dynamics.removeCollisionObject(c.get());
+    if (multibody) dynamics.removeMultiBody(multibody.get());
+    if (ground) dynamics.removeRigidBody(ground.get());
+  }
+
+  btCollisionShape* keep(btCollisionShape* shape) {
+    shapes.emplace_back(shape);
+    return shape;
+  }
+
+  void build_ground() {
+    const btVector3 normal(-std::sin(world.slope), 0.0, std::cos(world.slope));
+    btCollisionShape* plane = keep(new btStaticPlaneShape(normal, 0.0));
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, plane);
+    ground = std::make_unique<btRigidBody>(info);
+    ground->setFriction(world.friction);
+    ground->setRestitution(0.0);
+    dynamics.addRigidBody(ground.get(), kGroundGroup, kBodyGroup);
+  }
+
+  void build_cat() {
+    const int num_links = kNumJoints;
+    const TorsoSpec& torso = model.torso;
+    multibody =
+        std::make_unique<btMultiBody>(num_links, torso.mass, box_inertia(torso.mass, torso.size),
+                                      /*fixedBase=*/false, /*canSleep=*/false);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const LegSpec& spec = model.legs[leg];
+      for (int k = 0; k < kJointsPerLeg; ++k) {
+        const int link = kJointsPerLeg * leg + k;
+        const SegmentSpec& seg = spec.segments[k];
+        const int parent = k == 0 ? -1 : link - 1;
+        const btVector3 parent_com_to_pivot =
+            k == 0 ? to_bt(spec.attachment) : btVector3(0, 0, -0.5 * spec.segments[k - 1].length);
+        multibody->setupRevolute(link, seg.mass, segment_inertia(seg), parent,
+                                 btQuaternion::getIdentity(), btVector3(0, 1, 0),
+                                 parent_com_to_pivot, btVector3(0, 0, -0.5 * seg.length),
+                                 /*disableParentCollision=*/true);
+        multibody->setJointPos(link, spec.joints[k].reference);
+      }
+    }
+    multibody->finalizeMultiDof();
+    // No hidden damping (Bullet's default is 0.04): what damps the cat is in the model.
+    multibody->setLinearDamping(world.linear_damping);
+    multibody->setAngularDamping(world.angular_damping);
+    multibody->setCanSleep(false);
+    multibody->setHasSelfCollision(false);
+    multibody->setUseGyroTerm(true);
+
+    // Torso level, feet of the reference posture just touching the (flat) ground.
+    btTransform base;
+    base.setIdentity();
+    base.setOrigin(btVector3(0, 0, reference_height + world.drop_height));
+    multibody->setBaseWorldTransform(base);
+    dynamics.addMultiBody(multibody.get(), kBodyGroup, kGroundGroup);
+
+    add_collider(-1, keep(new btBoxShape(0.5 * to_bt(torso.size))));
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const LegSpec& spec = model.legs[leg];
+      for (int k = 0; k < kJointsPerLeg; ++k) {
+        const SegmentSpec& seg = spec.segments[k];
+        btCollisionShape* capsule = keep(new btCapsuleShapeZ(seg.radius, seg.length));
+        if (k < kJointsPerLeg - 1) {
+          add_collider(kJointsPerLeg * leg + k, capsule);
+          continue;
+        }
+        // The foot: the segment's capsule plus a pad sphere at its distal end.
+        auto* foot = new btCompoundShape(/*enableDynamicAabbTree=*/false, 2);
+        keep(foot);
+        btTransform t;
+        t.setIdentity();
+        foot->addChildShape(t, capsule);
+        t.setOrigin(btVector3(0, 0, -0.5 * seg.length));
+        foot->addChildShape(t, keep(new btSphereShape(spec.foot_radius)));
+        add_collider(kJointsPerLeg * leg + k, foot);
+      }
+    }
+    btAlignedObjectArray<btQuaternion> world_to_local;
+    btAlignedObjectArray<btVector3> local_origin;
+    multibody->forwardKinematics(world_to_local, local_origin);
+    multibody->updateCollisionObjectWorldTransforms(world_to_local, local_origin);
+  }
+
+  void add_collider(int link, btCollisionShape* shape) {
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(multibody.get(), link);
+    collider->setCollisionShape(shape);
+    collider->setFriction(1.0);  // combined friction = product: the ground's value rules
+    collider->setRestitution(0.0);
+    dynamics.addCollisionObject(collider.get(), kBodyGroup, kGroundGroup);
+    if (link < 0)
+      multibody->setBaseCollider(collider.get());
+    else
+      multibody->getLink(link).m_collider = collider.get();
+    colliders.push_back(std::move(collider));
+  }
+
+  void apply_torques() {
+    const auto& q = sensors.joint_angle;
+    const auto& dq = sensors.joint_velocity;
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      for (int k = 0; k < kJointsPerLeg; ++k) {
+        const int j = kJointsPerLeg * leg + k;
+        passive_torque[j] = soft_limit_torque(model.legs[leg].joints[k], q[j], dq[j]);
+      }
+    const KneeAnkleCouplingSpec& c = model.knee_ankle;
+    if (c.enabled) {
+      for (int leg : {LH, RH}) {
+        const int knee = kJointsPerLeg * leg + 1, ankle = knee + 1;
+        const double coupling =
+            -c.stiffness * (q[knee] + q[ankle] - c.q_ref) - c.damping * (dq[knee] + dq[ankle]);
+        passive_torque[knee] += coupling;
+        passive_torque[ankle] += coupling;
+      }
+    }
+    for (int j = 0; j < kNumJoints; ++j)
+      multibody->addJointTorque(j, actuator_torque[j] + passive_torque[j]);
+  }
+
+  void step() {
+    const Vec3 previous_velocity = sensors.torso_velocity;
+    apply_torques();
+    // One real step of dt (the default arguments would step at a fixed 60 Hz and interpolate).
+    dynamics.stepSimulation(world.timestep, 0, world.timestep);
+    sensors.time += world.timestep;
+    refresh_sensors(previous_velocity, false);
+  }
+
+  void refresh_sensors(const Vec3& previous_velocity, bool first) {
+    for (int j = 0; j < kNumJoints; ++j) {
+      sensors.joint_angle[j] = multibody->getJointPos(j);
+      sensors.joint_velocity[j] = multibody->getJointVel(j);
+    }
+    const btTransform base = multibody->getBaseWorldTransform();
+    sensors.torso_position = from_bt(base.getOrigin());
+    sensors.torso_velocity = from_bt(multibody->getBaseVel());
+    for (int i = 0; i < 3; ++i)
+      sensors.torso_acceleration[i] =
+          first ? 0.0 : (sensors.torso_velocity[i] - previous_velocity[i]) / world.timestep;
+    btScalar yaw, pitch, roll;
+    base.getBasis().getEulerYPR(yaw, pitch, roll);
+    sensors.torso_roll = roll;
+    sensors.torso_pitch = pitch;
+    sensors.torso_yaw = yaw;
+    read_contacts();
+  }
+
+  // Normal ground force per foot from the contact manifolds: the solver's normal impulse / dt.
+  void read_contacts() {
+    sensors.foot_force.fill(0.0);
+    sensors.non_foot_contact = false;
+    const int manifolds = dispatcher.getNumManifolds();
+    for (int m = 0; m < manifolds; ++m) {
+      const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+      const btCollisionObject* a = manifold->getBody0();
+      const btCollisionObject* b = manifold->getBody1();
+      const btCollisionObject* other = a == ground.get() ? b : (b == ground.get() ? a : nullptr);
+      if (other == nullptr) continue;
+      const btMultiBodyLinkCollider* collider = btMultiBodyLinkCollider::upcast(other);
+      if (collider == nullptr) continue;
+      const int link = collider->m_link;
+      const bool is_foot = link >= 0 && link % kJointsPerLeg == kJointsPerLeg - 1;
+      for (int p = 0; p < manifold->getNumContacts(); ++p) {
+        const btManifoldPoint& point = manifold->getContactPoint(p);
+        if (point.getDistance() > kTouchDistance) continue;
+        if (is_foot)
+          sensors.foot_force[link / kJointsPerLeg] += point.m_appliedImpulse / world.timestep;
+        else
+          sensors.non_foot_contact = true;
+      }
+    }
+  }
+
+  BodyState state() const {
+    BodyState out;
+    out.time = sensors.time;
+    out.torso_position = sensors.torso_position;
+    out.ground_normal = {-std::sin(world.slope), 0.0, std::cos(world.slope)};
+    auto pose = [](const btTransform& t, ShapeKind kind, const Vec3& size, int part) {
+      ShapePose s;
+      s.kind = kind;
+      s.size = size;
+      s.position = from_bt(t.getOrigin());
+      const btQuaternion q = t.getRotation();
+      s.orientation = {q.x(), q.y(), q.z(), q.w()};
+      s.part = part;
+      return s;
+    };
+    out.shapes.push_back(
+        pose(multibody->getBaseWorldTransform(), ShapeKind::box, model.torso.size, 0));
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      for (int k = 0; k < kJointsPerLeg; ++k) {
+        const int link = kJointsPerLeg * leg + k;
+        const SegmentSpec& seg = model.legs[leg].segments[k];
+        const btTransform& t = multibody->getLink(link).m_collider->getWorldTransform();
+        out.shapes.push_back(pose(t, ShapeKind::capsule, {seg.radius, seg.length, 0}, 1 + link));
+        if (k == kJointsPerLeg - 1) {
+          btTransform pad = t;
+          pad.setOrigin(t * btVector3(0, 0, -0.5 * seg.length));
+          out.shapes.push_back(
+              pose(pad, ShapeKind::sphere, {model.legs[leg].foot_radius, 0, 0}, 13 + leg));
+        }
+      }
+    return out;
+  }
+};
+
+CatBody::CatBody(const ModelSpec& model, const WorldSpec& world)
+    : impl_(std::make_unique<Impl>(model, world)) {}
+CatBody::~CatBody() = default;
+
+void CatBody::set_joint_torques(const std::array<double, kNumJoints>& torques) {
+  impl_->actuator_torque = torques;
+}
+void CatBody::step() { impl_->step(); }
+const Sensors& CatBody::sensors() const { return impl_->sensors; }
+const std::array<double, kNumJoints>& CatBody::passive_torques() const {
+  return impl_->passive_torque;
+}
+BodyState CatBody::state() const { return impl_->state(); }
+const ModelSpec& CatBody::model() const { return impl_->model; }
+const WorldSpec& CatBody::world() const { return impl_->world; }
+double CatBody::reference_torso_height() const { return impl_->reference_height; }
+double CatBody::total_mass() const { return impl_->model.total_mass(); }
+
+}  // namespace felis::body
