@@ -1,0 +1,68 @@
+// One episode: the body, a controller, the fixed-step loop, the recorder and the summary measures.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <string>
+
+#include "engine/body/cat_body.hpp"
+#include "engine/sim/controller.hpp"
+#include "engine/sim/gait_metrics.hpp"
+#include "engine/sim/recording.hpp"
+
+namespace felis::sim {
+
+struct StanceThresholds {
+  // A foot enters stance when its normal force rises above `on` and leaves it when the force falls
+  // below `off` (hysteresis), both as fractions of the animal's weight m g.
+  double on = 0.02;
+  double off = 0.01;
+};
+
+struct EpisodeSpec {
+  body::ModelSpec model;
+  body::WorldSpec world;
+  double duration = 5.0;      // s
+  int record_every = 5;       // physics steps between recorded samples (5 ms at dt = 1 ms)
+  bool stop_on_fall = false;  // end the episode at the first fall (the optimiser does)
+  double measure_from = 1.0;  // s; gait and acceleration measures ignore the start-up before this
+  StanceThresholds stance;
+};
+
+struct Summary {
+  double duration = 0.0;      // s, as asked
+  double mass = 0.0;          // kg, whole animal
+  double distance = 0.0;      // m, torso x travelled until t_stop
+  double mean_speed = 0.0;    // m/s, distance / t_stop
+  double steady_speed = 0.0;  // m/s, mean torso x velocity over [measure_from, t_stop]
+  bool fell = false;
+  double t_stop = 0.0;        // s, time of the fall, else the duration
+  std::string fall_reason;    // "", "torso low", "tilt", "body contact"
+  double torso_ax_rms = 0.0;  // m/s^2, over [measure_from, t_stop]
+  double torso_ax_min = 0.0, torso_ax_max = 0.0;
+  double torso_height_mean = 0.0;               // m, over [measure_from, t_stop]
+  std::array<double, 4> grf_mean{};             // N per foot over [measure_from, t_stop]
+  std::array<double, 4> stance_fraction_end{};  // stance of each leg in the final sample
+  double stimulation_sum = 0.0;                 // sum of all muscle stimulations (eq 30)
+  double reference_height = 0.0;
+  GaitMetrics gait;
+  long steps = 0;
+};
+
+struct EpisodeResult {
+  Recording recording;
+  Summary summary;
+};
+
+// Called after every physics step (for rendering); may be empty.
+using StepObserver = std::function<void(const body::CatBody&)>;
+
+EpisodeResult run_episode(const EpisodeSpec& spec, Controller& controller,
+                          const StepObserver& observer = {});
+
+// The fall rule: torso below half its standing height, |roll| or |pitch| above 45 degrees, or any
+// body part other than a foot on the ground. Returns the reason, or "" when standing.
+std::string fall_reason(const body::Sensors& s, double reference_height,
+                        const std::array<double, 3>& ground_normal);
+
+}  // namespace felis::sim

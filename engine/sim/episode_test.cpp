@@ -1,0 +1,79 @@
+#include "engine/sim/episode.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numeric>
+
+#include "engine/body/test_model.hpp"
+#include "engine/sim/posture_controller.hpp"
+
+namespace felis::sim {
+namespace {
+
+EpisodeSpec standing_spec(double duration) {
+  EpisodeSpec spec;
+  spec.model = body::testing::test_cat();
+  spec.world.drop_height = 0.02;
+  spec.duration = duration;
+  return spec;
+}
+
+TEST(Episode, PostureCatDroppedFrom2cmComesToRestOnItsFeet) {
+  const EpisodeSpec spec = standing_spec(3.0);
+  PostureController posture(spec.model, PostureGains{});
+  const EpisodeResult r = run_episode(spec, posture);
+  EXPECT_FALSE(r.summary.fell) << r.summary.fall_reason;
+  const Recording& rec = r.recording;
+  const std::size_t last = rec.rows() - 1;
+  // At rest: the torso no longer moves.
+  EXPECT_LT(std::abs(rec.at(last, rec.column("torso_vz"))), 1e-3);
+  EXPECT_LT(std::abs(rec.at(last, rec.column("torso_vx"))), 1e-3);
+  // Newton: at rest, the four normal forces carry the whole weight m g (within 2 %).
+  double grf = 0.0;
+  for (const char* leg : body::kLegNames) {
+    const double f = rec.at(last, rec.column(std::string(leg) + "_grf"));
+    EXPECT_GT(f, 0.0) << leg;
+    EXPECT_EQ(rec.at(last, rec.column(std::string(leg) + "_stance")), 1.0) << leg;
+    grf += f;
+  }
+  const double weight = spec.model.total_mass() * spec.world.gravity;
+  EXPECT_NEAR(grf, weight, 0.02 * weight);
+  EXPECT_NEAR(r.summary.mass, spec.model.total_mass(), 1e-12);
+}
+
+TEST(Episode, PassiveCatCollapses) {
+  const EpisodeSpec spec = standing_spec(2.0);
+  PassiveController passive;
+  const EpisodeResult r = run_episode(spec, passive);
+  EXPECT_TRUE(r.summary.fell);
+  EXPECT_LT(r.summary.t_stop, 2.0);
+}
+
+TEST(Episode, IdenticalRunsAreBitIdentical) {
+  EpisodeSpec spec = standing_spec(1.0);
+  spec.world.drop_height = 0.05;
+  PostureController a(spec.model, PostureGains{}), b(spec.model, PostureGains{});
+  const EpisodeResult ra = run_episode(spec, a), rb = run_episode(spec, b);
+  ASSERT_EQ(ra.recording.rows(), rb.recording.rows());
+  for (std::size_t r = 0; r < ra.recording.rows(); ++r)
+    for (std::size_t c = 0; c < ra.recording.columns().size(); ++c)
+      ASSERT_EQ(ra.recording.at(r, c), rb.recording.at(r, c)) << r << "," << c;
+}
+
+TEST(Episode, FallRule) {
+  body::Sensors s;
+  s.torso_position = {0, 0, 0.2};
+  const std::array<double, 3> up{0, 0, 1};
+  EXPECT_EQ(fall_reason(s, 0.24, up), "");
+  s.torso_position[2] = 0.11;  // below half of 0.24
+  EXPECT_EQ(fall_reason(s, 0.24, up), "torso low");
+  s.torso_position[2] = 0.2;
+  s.torso_pitch = 0.8;  // > 45 degrees = 0.785 rad
+  EXPECT_EQ(fall_reason(s, 0.24, up), "tilt");
+  s.torso_pitch = 0.0;
+  s.non_foot_contact = true;
+  EXPECT_EQ(fall_reason(s, 0.24, up), "body contact");
+}
+
+}  // namespace
+}  // namespace felis::sim

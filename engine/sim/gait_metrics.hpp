@@ -1,0 +1,23 @@
+// Gait measures from per-leg stance series: duty factor, stride frequency, footfall phases.
+#pragma once
+
+#include <array>
+#include <vector>
+
+namespace felis::sim {
+
+struct GaitMetrics {
+  std::array<double, 4> duty_factor{};   // fraction of time in stance, legs LF RF LH RH
+  double stride_frequency = 0.0;         // Hz, from the left hind leg's touch-downs (0: no stride)
+  std::array<double, 4> phase_offset{};  // cycles in [0, 1): touch-down after LH's (LH itself 0)
+  int strides = 0;                       // complete LH strides measured
+};
+
+// `time` and each `stance[leg]` (1 stance, 0 swing) are sampled together; only samples at
+// time >= from count. A touch-down is a 0 -> 1 transition. The stride period is the median interval
+// between LH touch-downs; each leg's phase is the circular mean of (its touch-down - LH's)/period
+// over all strides in which it touched down.
+GaitMetrics gait_metrics(const std::vector<double>& time,
+                         const std::array<std::vector<double>, 4>& stance, double from);
+
+}  // namespace felis::sim

@@ -1,0 +1,55 @@
+#include "engine/sim/gait_metrics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace felis::sim {
+namespace {
+
+// Synthetic square-wave stance: period 0.8 s, duty 0.6, legs lagging LH by the given cycles.
+GaitMetrics synthetic(const std::array<double, 4>& lag, double period, double duty, double from) {
+  std::vector<double> t;
+  std::array<std::vector<double>, 4> stance;
+  for (int i = 0; i <= 8000; ++i) {
+    const double time = i * 0.001;
+    t.push_back(time);
+    for (int leg = 0; leg < 4; ++leg) {
+      double phase = std::fmod(time / period - lag[leg] + 10.0, 1.0);
+      stance[leg].push_back(phase < duty ? 1.0 : 0.0);
+    }
+  }
+  return gait_metrics(t, stance, from);
+}
+
+TEST(GaitMetrics, LateralSequenceWalk) {
+  // LF 0.25, RF 0.75, LH 0, RH 0.5 cycles after LH.
+  const GaitMetrics m = synthetic({0.25, 0.75, 0.0, 0.5}, 0.8, 0.6, 0.8);  // 9 whole periods
+  EXPECT_NEAR(m.stride_frequency, 1.25, 1e-3);
+  EXPECT_NEAR(m.phase_offset[0], 0.25, 2e-3);
+  EXPECT_NEAR(m.phase_offset[1], 0.75, 2e-3);
+  EXPECT_NEAR(m.phase_offset[3], 0.5, 2e-3);
+  for (double d : m.duty_factor) EXPECT_NEAR(d, 0.6, 2e-3);
+}
+
+TEST(GaitMetrics, TrotWrapsPhaseNearZero) {
+  const GaitMetrics m = synthetic({0.5, 0.99, 0.0, 0.5}, 0.5, 0.5, 1.0);
+  EXPECT_NEAR(m.stride_frequency, 2.0, 1e-2);
+  // RF lags by 0.99 cycle: it touches down just before LH; reported near 1, never 1 itself.
+  EXPECT_NEAR(m.phase_offset[1], 0.99, 3e-3);
+  EXPECT_LT(m.phase_offset[1], 1.0);
+  EXPECT_NEAR(m.phase_offset[0], 0.5, 3e-3);
+}
+
+TEST(GaitMetrics, StandingHasNoStrides) {
+  std::vector<double> t{0, 1, 2, 3};
+  std::array<std::vector<double>, 4> stance;
+  for (auto& s : stance) s = {1, 1, 1, 1};
+  const GaitMetrics m = gait_metrics(t, stance, 0.0);
+  EXPECT_EQ(m.strides, 0);
+  EXPECT_EQ(m.stride_frequency, 0.0);
+  for (double d : m.duty_factor) EXPECT_EQ(d, 1.0);
+}
+
+}  // namespace
+}  // namespace felis::sim

@@ -1,0 +1,32 @@
+// A table of recorded samples: one row per recorded step, named columns (SI units).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace felis::sim {
+
+class Recording {
+ public:
+  explicit Recording(std::vector<std::string> columns = {});
+  const std::vector<std::string>& columns() const { return columns_; }
+  // Index of a column by name, or -1.
+  int column(const std::string& name) const;
+  void append(const std::vector<double>& row);
+  std::size_t rows() const { return data_.size() / (columns_.empty() ? 1 : columns_.size()); }
+  double at(std::size_t row, int column) const { return data_[row * columns_.size() + column]; }
+  std::vector<double> series(const std::string& name) const;
+  // CSV with one header row; written to a temporary file and renamed, so a reader never sees a
+  // half-written file.
+  void write_csv(const std::filesystem::path& path) const;
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<double> data_;
+};
+
+// Write `text` to `path` atomically (temporary file in the same folder, then rename).
+void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace felis::sim
