@@ -1,0 +1,31 @@
+// Forelimb muscle-reflex laws, paper eqs 16-21 (stance) and 22-27 (swing).
+// Output order: SF, SE, EF, EE, WF, WE (see muscle_layout.hpp), each clipped to [0.01, 1].
+#pragma once
+
+#include <array>
+
+#include "engine/reflex/controller_params.hpp"
+
+namespace felis::reflex {
+
+// The forelimb analogue of the paper's hindlimb afferents (docs/parts/reflex.md):
+// A = contralateral forelimb, B = ipsilateral hindlimb, C = contralateral hindlimb.
+struct ForelimbInputs {
+  // Force signals, in the unit of params.options.force_measure (default: per body weight).
+  double F_leg = 0.0;  // this leg's foot
+  double F_A = 0.0;    // contralateral forelimb
+  double F_B = 0.0;    // ipsilateral hindlimb (no forelimb law reads it; kept for completeness)
+  double F_C = 0.0;    // contralateral hindlimb (likewise unused)
+  std::array<double, 6> fibre_length{};    // [m] l_CE of SF, SE, EF, EE, WF, WE
+  std::array<double, 6> optimal_length{};  // [m] l_opt of SF, SE, EF, EE, WF, WE
+  std::array<double, 2> Y{};               // [0, 1] this leg's PF_1, PF_2 outputs
+};
+
+// Eqs 16-21. Uses params as given (call resolve_shared_rows first for tied Table I rows).
+std::array<double, 6> forelimb_stance_stimulation(const ForelimbInputs& in,
+                                                  const ControllerParams& params);
+// Eqs 22-27.
+std::array<double, 6> forelimb_swing_stimulation(const ForelimbInputs& in,
+                                                 const ControllerParams& params);
+
+}  // namespace felis::reflex

@@ -1,0 +1,59 @@
+#include "engine/reflex/hindlimb_reflex.hpp"
+
+#include "engine/reflex/muscle_layout.hpp"
+#include "engine/reflex/sensor_signals.hpp"
+
+namespace felis::reflex {
+namespace {
+
+// (l_m - l_off) for hindlimb muscle m, in the configured length unit and rectification.
+double stretch(const HindlimbInputs& in, const ControllerParams& p, int muscle, double offset) {
+  const double l =
+      length_signal(in.fibre_length[muscle], in.optimal_length[muscle], p.options.length_measure);
+  return stretch_term(l, offset, p.options.stretch_rectification);
+}
+
+}  // namespace
+
+std::array<double, 4> hindlimb_stance_stimulation(const HindlimbInputs& in,
+                                                  const ControllerParams& p) {
+  std::array<double, 4> s{};
+  // Eq 8: S_BFA = S_0,BFA + G_BFA^F F_leg . G_BFA^l (l_CE,BFA - l_off,BFA)
+  s[hind::BFA] =
+      p.S0_BFA + combine_stretch_force(p.G_BFA_F * in.F_leg,
+                                       p.G_BFA_L * stretch(in, p, hind::BFA, p.l_off_BFA),
+                                       p.options.stretch_force_combination);
+  // Eq 9: S_IP = S_0,IP + G_IP^f F_leg . G_IP^l (l_CE,IP - l_off,BFA)   [offset, sign: options]
+  const double ip_offset =
+      p.options.ip_stance_offset == IpStanceOffset::l_off_BFA ? p.l_off_BFA : p.l_off_IP;
+  const double ip_sign = p.options.ip_stance_feedback_sign == FeedbackSign::positive ? 1.0 : -1.0;
+  s[hind::IP] =
+      p.S0_IP + ip_sign * combine_stretch_force(p.G_IP_F * in.F_leg,
+                                                p.G_IP_L * stretch(in, p, hind::IP, ip_offset),
+                                                p.options.stretch_force_combination);
+  // Eq 10: S_BFP = S_0,BFP + C_BFP^s - G_BFP^F F^A F^B
+  const double interlimb =
+      combine_interlimb_forces(in.F_A, in.F_B, p.options.interlimb_force_combination);
+  s[hind::BFP] = p.S0_BFP + p.C_BFP_s - p.G_BFP_F * interlimb;
+  // Eq 11: S_VA = S_0,VA + G_VA^F F^A F^B
+  s[hind::VA] = p.S0_VA + p.G_VA_F * interlimb;
+  return clip_stimulations(s);
+}
+
+std::array<double, 4> hindlimb_swing_stimulation(const HindlimbInputs& in,
+                                                 const ControllerParams& p) {
+  const double Y_IP = pf_signal(in.Y, p.options.pf_IP);
+  const double Y_BFP = pf_signal(in.Y, p.options.pf_BFP);
+  std::array<double, 4> s{};
+  // Eq 12: S_BFA = S_0,BFA - G_BFA^y Y_IP + G_BFA^{l,S} (l_CE,BFA - l_off,BFA)
+  s[hind::BFA] = p.S0_BFA - p.G_BFA_Y * Y_IP + p.G_BFA_LS * stretch(in, p, hind::BFA, p.l_off_BFA);
+  // Eq 13: S_IP = S_0,IP + G_IP^y Y_IP + G_IP^{l,S} (l_CE,IP - l_off,IP)
+  s[hind::IP] = p.S0_IP + p.G_IP_Y * Y_IP + p.G_IP_LS * stretch(in, p, hind::IP, p.l_off_IP);
+  // Eq 14: S_VA = S_0,VA - G_VA^y Y_IP + C_VA
+  s[hind::VA] = p.S0_VA - p.G_VA_Y * Y_IP + p.C_VA;
+  // Eq 15: S_BFP = S_0,BFP + G_BFP^y Y_BFP - C_BFP + G_BFP^F F_leg   (G_BFP^F here = G_BFP_FS)
+  s[hind::BFP] = p.S0_BFP + p.G_BFP_Y * Y_BFP - p.C_BFP + p.G_BFP_FS * in.F_leg;
+  return clip_stimulations(s);
+}
+
+}  // namespace felis::reflex

@@ -1,0 +1,29 @@
+// Hindlimb muscle-reflex laws, paper eqs 8-11 (stance) and 12-15 (swing).
+// Output order: IP, BFA, BFP, VA (see muscle_layout.hpp), each clipped to [0.01, 1].
+#pragma once
+
+#include <array>
+
+#include "engine/reflex/controller_params.hpp"
+
+namespace felis::reflex {
+
+struct HindlimbInputs {
+  // Force signals, in the unit of params.options.force_measure (default: per body weight).
+  double F_leg = 0.0;  // this leg's foot
+  double F_A = 0.0;    // contralateral hindlimb
+  double F_B = 0.0;    // ipsilateral forelimb
+  double F_C = 0.0;    // contralateral forelimb (no hindlimb law reads it; kept for completeness)
+  std::array<double, 4> fibre_length{};    // [m] l_CE of IP, BFA, BFP, VA
+  std::array<double, 4> optimal_length{};  // [m] l_opt of IP, BFA, BFP, VA
+  std::array<double, 2> Y{};               // [0, 1] this leg's PF_1, PF_2 outputs
+};
+
+// Eqs 8-11. Uses params as given (call resolve_shared_rows first for tied Table I rows).
+std::array<double, 4> hindlimb_stance_stimulation(const HindlimbInputs& in,
+                                                  const ControllerParams& params);
+// Eqs 12-15.
+std::array<double, 4> hindlimb_swing_stimulation(const HindlimbInputs& in,
+                                                 const ControllerParams& params);
+
+}  // namespace felis::reflex

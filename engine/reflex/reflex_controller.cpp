@@ -1,0 +1,83 @@
+#include "engine/reflex/reflex_controller.hpp"
+
+#include <stdexcept>
+
+#include "engine/reflex/forelimb_reflex.hpp"
+#include "engine/reflex/hindlimb_reflex.hpp"
+#include "engine/reflex/sensor_signals.hpp"
+
+namespace felis::reflex {
+namespace {
+
+template <std::size_t N>
+std::array<DelayLine, N> make_delays(double delay_seconds, double dt) {
+  std::array<DelayLine, N> lines;
+  for (auto& line : lines) line = DelayLine(delay_in_samples(delay_seconds, dt));
+  return lines;
+}
+
+}  // namespace
+
+ReflexController::ReflexController(const ControllerParams& params, double body_weight_newton,
+                                   double control_dt)
+    : params_(resolve_shared_rows(params)), body_weight_(body_weight_newton) {
+  validate(params_);
+  if (!(body_weight_newton > 0.0)) {
+    throw std::invalid_argument("ReflexController: body weight must be > 0 N");
+  }
+  force_delays_ = make_delays<kNumLegs>(params_.force_delay, control_dt);
+  length_delays_ = make_delays<kNumMuscles>(params_.length_delay, control_dt);
+}
+
+void ReflexController::reset() {
+  for (auto& line : force_delays_) line.reset();
+  for (auto& line : length_delays_) line.reset();
+}
+
+std::array<double, kNumMuscles> ReflexController::step(const ReflexInputs& inputs) {
+  std::array<double, kNumLegs> force{};
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    force[leg] = force_delays_[leg].push(
+        force_signal(inputs.ground_force[leg], body_weight_, params_.options.force_measure));
+  }
+  std::array<double, kNumMuscles> length{};
+  for (int m = 0; m < kNumMuscles; ++m) length[m] = length_delays_[m].push(inputs.fibre_length[m]);
+
+  std::array<double, kNumMuscles> stimulation{};
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const NeighbourLegs other = neighbour_legs(leg);
+    const int first = first_muscle(leg);
+    if (is_forelimb(leg)) {
+      ForelimbInputs in;
+      in.F_leg = force[leg];
+      in.F_A = force[other.A];
+      in.F_B = force[other.B];
+      in.F_C = force[other.C];
+      for (int m = 0; m < kForelimbMuscles; ++m) {
+        in.fibre_length[m] = length[first + m];
+        in.optimal_length[m] = inputs.optimal_length[first + m];
+      }
+      in.Y = inputs.Y[leg];
+      const auto s = inputs.stance[leg] ? forelimb_stance_stimulation(in, params_)
+                                        : forelimb_swing_stimulation(in, params_);
+      for (int m = 0; m < kForelimbMuscles; ++m) stimulation[first + m] = s[m];
+    } else {
+      HindlimbInputs in;
+      in.F_leg = force[leg];
+      in.F_A = force[other.A];
+      in.F_B = force[other.B];
+      in.F_C = force[other.C];
+      for (int m = 0; m < kHindlimbMuscles; ++m) {
+        in.fibre_length[m] = length[first + m];
+        in.optimal_length[m] = inputs.optimal_length[first + m];
+      }
+      in.Y = inputs.Y[leg];
+      const auto s = inputs.stance[leg] ? hindlimb_stance_stimulation(in, params_)
+                                        : hindlimb_swing_stimulation(in, params_);
+      for (int m = 0; m < kHindlimbMuscles; ++m) stimulation[first + m] = s[m];
+    }
+  }
+  return stimulation;
+}
+
+}  // namespace felis::reflex

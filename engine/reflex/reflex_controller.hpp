@@ -1,0 +1,51 @@
+// The whole reflex layer for the four legs: picks stance or swing law per leg, feeds each law its
+// own and the other legs' force afferents, and returns the 20 stimulations in the flat order
+// LF[SF SE EF EE WF WE], RF[...], LH[IP BFA BFP VA], RH[...] (muscle_layout.hpp).
+//
+// Usage, once per control sample:
+//   LegStanceDetectors detectors(params, body_weight);          // stance flags from foot forces
+//   ReflexController reflex(params, body_weight, control_dt);
+//   inputs.stance = detectors.update(inputs.ground_force);
+//   std::array<double, 20> stimulation = reflex.step(inputs);
+#pragma once
+
+#include <array>
+
+#include "engine/reflex/controller_params.hpp"
+#include "engine/reflex/delay_line.hpp"
+#include "engine/reflex/muscle_layout.hpp"
+
+namespace felis::reflex {
+
+struct ReflexInputs {
+  std::array<bool, kNumLegs> stance{};               // true = stance law (eqs 8-11, 16-21)
+  std::array<double, kNumLegs> ground_force{};       // [N] normal ground force on each foot
+  std::array<double, kNumMuscles> fibre_length{};    // [m] l_CE, flat muscle order
+  std::array<double, kNumMuscles> optimal_length{};  // [m] l_opt, flat muscle order
+  std::array<std::array<double, 2>, kNumLegs> Y{};   // [0, 1] PF_1, PF_2 output of each leg
+};
+
+class ReflexController {
+ public:
+  // params: validated and, with shared_table_rows = tied, resolved (resolve_shared_rows).
+  // body_weight_newton: m g of the animal [N], > 0 (force and threshold normalisation).
+  // control_dt: time between step() calls [s], > 0 (converts neural delays to samples).
+  ReflexController(const ControllerParams& params, double body_weight_newton, double control_dt);
+
+  // One control sample: the 20 stimulations, each in [0.01, 1].
+  std::array<double, kNumMuscles> step(const ReflexInputs& inputs);
+
+  // Forgets the delay-line history.
+  void reset();
+
+  const ControllerParams& params() const { return params_; }  // as resolved
+  double body_weight() const { return body_weight_; }
+
+ private:
+  ControllerParams params_;
+  double body_weight_;
+  std::array<DelayLine, kNumLegs> force_delays_;
+  std::array<DelayLine, kNumMuscles> length_delays_;
+};
+
+}  // namespace felis::reflex

@@ -1,0 +1,53 @@
+// Conversions from physical sensor values to the signals the reflex laws read, per the options.
+#pragma once
+
+#include <array>
+
+#include "engine/reflex/controller_params.hpp"
+
+namespace felis::reflex {
+
+// Force signal F of eqs 8-20 from a foot's normal ground force [N] (see ForceMeasure).
+// body_weight_newton = m g of the whole animal [N], > 0.
+double force_signal(double normal_force_newton, double body_weight_newton, ForceMeasure measure);
+
+// Length signal l of "(l - l_off)" from fibre length l_ce [m] and optimal fibre length l_opt [m]
+// (see LengthMeasure). l_opt must be > 0 for normalised_deviation.
+double length_signal(double fibre_length, double optimal_length, LengthMeasure measure);
+
+// The stretch term (l - l_off), or max(0, l - l_off) with positive_part rectification.
+double stretch_term(double length, double offset, StretchRectification rectification);
+
+// Selects Y_1 or Y_2 from a leg's two PF outputs.
+inline double pf_signal(const std::array<double, 2>& Y, PfSource source) {
+  return source == PfSource::Y1 ? Y[0] : Y[1];
+}
+
+// "G^F F . G^l (l - l_off)" of eqs 8, 9, 16, 17: the product (printed) or the sum of the parts.
+inline double combine_stretch_force(double force_part, double stretch_part,
+                                    StretchForceCombination rule) {
+  return rule == StretchForceCombination::product ? force_part * stretch_part
+                                                  : force_part + stretch_part;
+}
+
+// "F^A F^B" of eqs 10-11: the product (printed) or the sum.
+inline double combine_interlimb_forces(double F_A, double F_B, InterlimbForceCombination rule) {
+  return rule == InterlimbForceCombination::product ? F_A * F_B : F_A + F_B;
+}
+
+// Clips a stimulation to the muscle's valid range [kMinStimulation, kMaxStimulation];
+// NaN becomes kMinStimulation so a bad input can never drive a muscle.
+double clip_stimulation(double stimulation);
+
+}  // namespace felis::reflex
+
+namespace felis::reflex {
+
+// clip_stimulation applied to every element.
+template <std::size_t N>
+std::array<double, N> clip_stimulations(std::array<double, N> stimulations) {
+  for (double& value : stimulations) value = clip_stimulation(value);
+  return stimulations;
+}
+
+}  // namespace felis::reflex
