@@ -25,8 +25,8 @@ class Controller {
   // values read after each update.
   virtual std::vector<std::string> channel_names() const { return {}; }
   virtual void channel_values(std::vector<double>& out) const { out.clear(); }
-  // Sum of all muscle stimulations over the episode so far (eq 30), 0 for torque controllers.
-  virtual double stimulation_sum() const { return 0.0; }
+  // The current stimulation of every muscle (eq 30's S); empty for torque controllers.
+  virtual void stimulations(std::vector<double>& out) const { out.clear(); }
 };
 
 // No actuation: the passive body (joint limits and knee–ankle coupling only).

@@ -59,7 +59,8 @@ EpisodeResult run_episode(const EpisodeSpec& spec, Controller& controller,
   std::array<bool, 4> stance{};
   for (int leg = 0; leg < 4; ++leg) stance[leg] = cat.sensors().foot_force[leg] > 0.0;
   JointTorques torques{};
-  std::vector<double> row(columns.size()), channels;
+  std::vector<double> row(columns.size()), channels, stimulations;
+  FitnessAccumulator fitness(spec.fitness);
   controller.reset(cat.sensors());
   const double x0 = cat.sensors().torso_position[0];
   body::Vec3 velocity_at_last_record = cat.sensors().torso_velocity;
@@ -98,6 +99,10 @@ EpisodeResult run_episode(const EpisodeSpec& spec, Controller& controller,
     controller.channel_values(channels);
     for (double v : channels) put(v);
     result.recording.append(row);
+    if (!sum.fell) {
+      controller.stimulations(stimulations);
+      fitness.add_sample(stimulations.data(), stimulations.size(), ax, interval);
+    }
     if (s.time >= spec.measure_from - 1e-12 && !sum.fell) {
       if (measured == 0) sum.torso_ax_min = sum.torso_ax_max = ax;
       ax_sq += ax * ax;
@@ -148,7 +153,7 @@ EpisodeResult run_episode(const EpisodeSpec& spec, Controller& controller,
     for (int leg = 0; leg < 4; ++leg) sum.grf_mean[leg] = grf_sum[leg] / measured;
   }
   for (int leg = 0; leg < 4; ++leg) sum.stance_fraction_end[leg] = stance[leg] ? 1.0 : 0.0;
-  sum.stimulation_sum = controller.stimulation_sum();
+  sum.fitness = fitness.terms(spec.duration, sum.t_stop, sum.distance, spec.desired_distance);
 
   const Recording& rec = result.recording;
   std::array<std::vector<double>, 4> stance_series;

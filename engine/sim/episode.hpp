@@ -7,6 +7,7 @@
 
 #include "engine/body/cat_body.hpp"
 #include "engine/sim/controller.hpp"
+#include "engine/sim/fitness.hpp"
 #include "engine/sim/gait_metrics.hpp"
 #include "engine/sim/recording.hpp"
 
@@ -27,6 +28,8 @@ struct EpisodeSpec {
   bool stop_on_fall = false;  // end the episode at the first fall (the optimiser does)
   double measure_from = 1.0;  // s; gait and acceleration measures ignore the start-up before this
   StanceThresholds stance;
+  FitnessOptions fitness;         // how eqs 28-33 are read (docs/model.md)
+  double desired_distance = 3.0;  // m, d_l of eq 32 (for a 5 s episode, see FitnessOptions)
 };
 
 struct Summary {
@@ -43,7 +46,7 @@ struct Summary {
   double torso_height_mean = 0.0;               // m, over [measure_from, t_stop]
   std::array<double, 4> grf_mean{};             // N per foot over [measure_from, t_stop]
   std::array<double, 4> stance_fraction_end{};  // stance of each leg in the final sample
-  double stimulation_sum = 0.0;                 // sum of all muscle stimulations (eq 30)
+  FitnessTerms fitness;                         // eqs 28-33, accumulated at every recorded sample
   double reference_height = 0.0;
   GaitMetrics gait;
   long steps = 0;

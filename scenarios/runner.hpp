@@ -1,0 +1,21 @@
+// `felis run`: one scenario, its outputs written into a folder.
+#pragma once
+
+#include <filesystem>
+
+#include "engine/sim/episode.hpp"
+#include "scenarios/scenario_spec.hpp"
+
+namespace felis::scenarios {
+
+struct RunOptions {
+  std::filesystem::path out_dir;  // where the outputs go (created)
+  bool render = true;             // false: --no-render (no snapshots, video)
+  bool progress = true;           // progress lines on stderr
+};
+
+// Runs the episode, then writes timeseries.csv, summary.yaml and whatever else the scenario's
+// output section asks for. Files are written only after the episode succeeded, each atomically.
+sim::EpisodeResult run_scenario(const ScenarioSpec& spec, const RunOptions& options);
+
+}  // namespace felis::scenarios

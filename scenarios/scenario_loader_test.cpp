@@ -1,0 +1,139 @@
+#include "scenarios/scenario_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "scenarios/config/config_error.hpp"
+
+namespace felis::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Writes a scenario next to a copy-free reference to the real cat model.
+class ScenarioFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("felis_scenario_test_" +
+            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+  std::string model_path() const {
+    return (fs::path(FELIS_SOURCE_DIR) / "configs/models/cat.yaml").string();
+  }
+  // Line 1: name, 2: model, 3: duration, 4: controller.
+  std::string scenario(const std::string& duration_line) const {
+    return "name: t\nmodel: " + model_path() + "\n" + duration_line +
+           "\ncontroller: {type: posture}\n";
+  }
+  // Expects load_scenario to throw naming this line and column.
+  void expect_error(const fs::path& file, int line, int column, const std::string& fragment,
+                    const std::vector<std::string>& overrides = {}) {
+    try {
+      load_scenario(file, overrides);
+      FAIL() << "no error for " << file;
+    } catch (const config::ConfigError& e) {
+      EXPECT_EQ(e.line, line) << e.what();
+      EXPECT_EQ(e.column, column) << e.what();
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(file.filename().string()), std::string::npos)
+          << e.what();
+    }
+  }
+  fs::path dir_;
+};
+
+TEST_F(ScenarioFiles, ValidScenarioReadsWithDefaults) {
+  const ScenarioSpec s = load_scenario(write("ok.yaml", scenario("duration: 2.5")));
+  EXPECT_EQ(s.name, "t");
+  EXPECT_DOUBLE_EQ(s.episode.duration, 2.5);
+  EXPECT_DOUBLE_EQ(s.episode.world.timestep, 0.001);
+  EXPECT_EQ(s.episode.record_every, 5);
+  EXPECT_EQ(s.controller.type, "posture");
+}
+
+TEST_F(ScenarioFiles, MisspeltKeyNamesItsLine) {
+  expect_error(write("typo.yaml", scenario("duratoin: 2")), 3, 1, "duration");
+}
+
+TEST_F(ScenarioFiles, NegativeDuration) {
+  expect_error(write("neg.yaml", scenario("duration: -1")), 3, 11, "duration > 0");
+}
+
+TEST_F(ScenarioFiles, NanDuration) {
+  expect_error(write("nan.yaml", scenario("duration: .nan")), 3, 11, "finite");
+}
+
+TEST_F(ScenarioFiles, WrongType) {
+  expect_error(write("type.yaml", scenario("duration: long")), 3, 11, "number");
+}
+
+TEST_F(ScenarioFiles, SyntaxError) {
+  // The unclosed '[' opens at line 3, column 11.
+  expect_error(write("syntax.yaml", scenario("duration: [1, 2")), 3, 11, "");
+}
+
+TEST_F(ScenarioFiles, MissingModelFile) {
+  expect_error(write("missing.yaml", "name: t\nmodel: nowhere.yaml\ncontroller: {type: none}\n"), 2,
+               8, "not found");
+}
+
+TEST_F(ScenarioFiles, RelativeModelPathResolvesAgainstTheScenario) {
+  std::ifstream in(model_path());
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  write("cat.yaml", text);
+  const ScenarioSpec s =
+      load_scenario(write("rel.yaml", "name: r\nmodel: cat.yaml\ncontroller: {type: none}\n"));
+  EXPECT_EQ(s.model_file, dir_ / "cat.yaml");
+}
+
+TEST_F(ScenarioFiles, ZeroMassInTheModelNamesTheModelLine) {
+  std::ifstream in(model_path());
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from = "thigh: {length: 0.1042, radius: 0.019, mass: 0.125}";
+  const std::size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, from.size(), "thigh: {length: 0.1042, radius: 0.019, mass: 0}");
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  const std::size_t line_start = text.rfind('\n', at) + 1;
+  const int column = 1 + static_cast<int>(text.find("mass: 0}", at) + 6 - line_start);
+  write("cat.yaml", text);
+  const fs::path s = write("zero.yaml", "name: z\nmodel: cat.yaml\ncontroller: {type: none}\n");
+  try {
+    load_scenario(s);
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.file, (dir_ / "cat.yaml").string()) << e.what();
+    EXPECT_EQ(e.line, line) << e.what();
+    EXPECT_EQ(e.column, column) << e.what();
+    EXPECT_NE(std::string(e.what()).find("mass > 0"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ScenarioFiles, SetOverridesAScalar) {
+  const fs::path f = write("set.yaml", scenario("duration: 2\nterrain: {friction: 0.9}"));
+  const ScenarioSpec s = load_scenario(f, {"duration=7", "terrain.friction=0.6"});
+  EXPECT_DOUBLE_EQ(s.episode.duration, 7.0);
+  EXPECT_DOUBLE_EQ(s.episode.world.friction, 0.6);
+}
+
+TEST_F(ScenarioFiles, SetOfAMisspeltKeyIsRejected) {
+  const fs::path f = write("settypo.yaml", scenario("duration: 2"));
+  EXPECT_THROW(load_scenario(f, {"duraton=7"}), config::ConfigError);
+}
+
+TEST_F(ScenarioFiles, SetWithBadValueIsCheckedLikeTheFile) {
+  const fs::path f = write("setbad.yaml", scenario("duration: 2"));
+  EXPECT_THROW(load_scenario(f, {"duration=-3"}), config::ConfigError);
+}
+
+}  // namespace
+}  // namespace felis::scenarios

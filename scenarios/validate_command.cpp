@@ -1,0 +1,41 @@
+#include "scenarios/validate_command.hpp"
+
+#include <iostream>
+
+#include "scenarios/config/config_error.hpp"
+#include "scenarios/config/document.hpp"
+#include "scenarios/model_loader.hpp"
+#include "scenarios/scenario_loader.hpp"
+
+namespace felis::scenarios {
+namespace {
+
+// What a file is, from its top-level keys: a model has `torso`, anything else is a scenario.
+std::string file_kind(const std::string& file) {
+  const config::Document doc = config::Document::load(file);
+  if (doc.root().has("torso")) return "model";
+  return "scenario";
+}
+
+}  // namespace
+
+bool validate_files(const std::vector<std::string>& files,
+                    const std::vector<std::string>& overrides) {
+  bool all_ok = true;
+  for (const std::string& file : files) {
+    try {
+      const std::string kind = file_kind(file);
+      if (kind == "model")
+        load_model(file);
+      else
+        load_scenario(file, overrides);
+      std::cout << file << ": ok (" << kind << ")\n";
+    } catch (const config::ConfigError& e) {
+      std::cerr << e.what() << "\n";
+      all_ok = false;
+    }
+  }
+  return all_ok;
+}
+
+}  // namespace felis::scenarios
