@@ -1,0 +1,89 @@
+#include "render/gnuplot_script.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "render/atomic_file.hpp"
+#include "render/subprocess.hpp"
+
+namespace felis::render {
+
+namespace fs = std::filesystem;
+
+std::string gnuplot_quote(const std::string& text) {
+  std::string quoted = "'";
+  for (char c : text) {
+    if (c == '\'') quoted += '\'';
+    quoted += c;
+  }
+  return quoted + "'";
+}
+
+std::string csv_path_from(const std::string& csv_path, const std::string& png_path) {
+  std::error_code error;
+  const fs::path csv = fs::absolute(csv_path, error);
+  if (error) return csv_path;
+  const fs::path png_dir = fs::absolute(png_path, error).parent_path();
+  if (error) return csv.string();
+  const fs::path relative = csv.lexically_relative(png_dir);
+  return relative.empty() ? csv.string() : relative.string();
+}
+
+std::string run_label(const PlotRun& run) {
+  if (!run.label.empty()) return run.label;
+  const fs::path directory = fs::absolute(run.csv_path).parent_path().filename();
+  return directory.empty() ? run.csv_path : directory.string();
+}
+
+PlotFiles write_and_run_gnuplot(const std::string& png_path, const std::string& title,
+                                const std::string& body, int width, int height,
+                                const PlotStyle& style) {
+  const fs::path png = fs::absolute(png_path);
+  const fs::path directory = png.parent_path();
+  fs::path script = png;
+  script.replace_extension(".gp");
+  std::error_code error;
+  fs::create_directories(directory, error);
+
+  std::string text;
+  text += "# " + title + "\n";
+  text += "# Written by felis (render/plots.cpp). Restyle freely, then rerun from this folder:\n";
+  text += "#   cd " + directory.string() + " && gnuplot " + script.filename().string() + "\n";
+  text += "if (!exists(\"out\")) out = " + gnuplot_quote(png.filename().string()) + "\n";
+  text += "set terminal pngcairo size " + std::to_string(width) + "," + std::to_string(height) +
+          " font " + gnuplot_quote(style.font) + " noenhanced butt linewidth " +
+          std::to_string(style.line_width) + "\n";
+  text += "set output out\n";
+  text += "set datafile separator comma\n";
+  text += "set datafile columnheaders\n";
+  text += "set grid lc rgb '#d0d0d0'\n";
+  text += "set key top right opaque box lc rgb '#c0c0c0'\n";
+  text += body;
+  text += "unset multiplot\nunset output\n";
+
+  const std::string temporary_script = temporary_sibling_path(script.string());
+  {
+    std::ofstream out(temporary_script);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write gnuplot script " + temporary_script);
+  }
+  commit_file(temporary_script, script.string());
+
+  const fs::path temporary_png = temporary_sibling_path(png.string());
+  const ProcessResult result =
+      run_process({style.gnuplot, "-e", "out=" + gnuplot_quote(temporary_png.filename().string()),
+                   script.filename().string()},
+                  directory.string());
+  if (result.exit_status != 0 || !fs::exists(temporary_png) ||
+      fs::file_size(temporary_png, error) == 0) {
+    fs::remove(temporary_png, error);
+    throw std::runtime_error("gnuplot failed on " + script.string() + " (exit " +
+                             std::to_string(result.exit_status) + "): " + result.error_output);
+  }
+  commit_file(temporary_png.string(), png.string());
+  return {png.string(), script.string()};
+}
+
+}  // namespace felis::render

@@ -1,0 +1,110 @@
+#include "render/video_writer.hpp"
+
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "render/atomic_file.hpp"
+#include "render/subprocess.hpp"
+
+namespace felis::render {
+
+namespace {
+
+std::string number_text(double value) {
+  std::ostringstream text;
+  text.precision(10);
+  text << value;
+  return text.str();
+}
+
+}  // namespace
+
+VideoWriter::VideoWriter(std::string path, int width, int height, VideoOptions options)
+    : path_(std::move(path)), width_(width), height_(height), options_(std::move(options)) {
+  if (width_ <= 0 || height_ <= 0) {
+    throw std::invalid_argument("VideoWriter " + path_ + ": frame size must be positive");
+  }
+  if (!(options_.fps > 0.0)) {
+    throw std::invalid_argument("VideoWriter " + path_ + ": fps must be positive");
+  }
+  temporary_path_ = temporary_sibling_path(path_);
+  const std::vector<std::string> command = {
+      options_.ffmpeg,
+      "-hide_banner",
+      "-loglevel",
+      "error",
+      "-nostdin",
+      "-y",
+      "-f",
+      "rawvideo",
+      "-pix_fmt",
+      "rgba",
+      "-s",
+      std::to_string(width_) + "x" + std::to_string(height_),
+      "-r",
+      number_text(options_.fps),
+      "-i",
+      "-",
+      "-vf",
+      "pad=ceil(iw/2)*2:ceil(ih/2)*2",  // rows arrive top-down: no vflip needed
+      "-c:v",
+      "libx264",
+      "-preset",
+      options_.preset,
+      "-crf",
+      std::to_string(options_.crf),
+      "-pix_fmt",
+      "yuv420p",
+      temporary_path_};
+  try {
+    ffmpeg_ = std::make_unique<PipedProcess>(command);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("VideoWriter " + path_ + ": " + e.what());
+  }
+}
+
+VideoWriter::~VideoWriter() {
+  if (ffmpeg_) abort_output();
+}
+
+void VideoWriter::abort_output() {
+  ffmpeg_.reset();  // kills ffmpeg if it is still running
+  std::remove(temporary_path_.c_str());
+}
+
+void VideoWriter::add_frame(const Image& frame) {
+  if (!ffmpeg_) throw std::logic_error("VideoWriter " + path_ + ": add_frame after finish");
+  if (frame.width != width_ || frame.height != height_ ||
+      frame.rgba.size() != frame.offset(0, frame.height)) {
+    throw std::invalid_argument("VideoWriter " + path_ + ": frame is " +
+                                std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+                                ", expected " + std::to_string(width_) + "x" +
+                                std::to_string(height_));
+  }
+  if (!ffmpeg_->write_all(frame.rgba.data(), frame.rgba.size())) {
+    const ProcessResult result = ffmpeg_->close_and_wait();
+    abort_output();
+    throw std::runtime_error("VideoWriter " + path_ + ": ffmpeg stopped reading after " +
+                             std::to_string(frames_written_) + " frames (exit " +
+                             std::to_string(result.exit_status) + "): " + result.error_output);
+  }
+  ++frames_written_;
+  if (options_.progress) options_.progress(frames_written_, options_.expected_frames);
+}
+
+void VideoWriter::finish() {
+  if (!ffmpeg_) throw std::logic_error("VideoWriter " + path_ + ": finish called twice");
+  const ProcessResult result = ffmpeg_->close_and_wait();
+  if (result.exit_status != 0 || frames_written_ == 0) {
+    abort_output();
+    throw std::runtime_error("VideoWriter " + path_ + ": ffmpeg failed (exit " +
+                             std::to_string(result.exit_status) + ", " +
+                             std::to_string(frames_written_) + " frames): " + result.error_output);
+  }
+  ffmpeg_.reset();
+  commit_file(temporary_path_, path_);
+}
+
+}  // namespace felis::render
