@@ -2,9 +2,12 @@
 
 #include <cmath>
 
+#include "engine/neural/gait_presets.hpp"
 #include "scenarios/config/document.hpp"
 #include "scenarios/config/overrides.hpp"
 #include "scenarios/model_loader.hpp"
+#include "scenarios/muscle_loader.hpp"
+#include "scenarios/parameter_file.hpp"
 
 namespace felis::scenarios {
 namespace {
@@ -12,14 +15,53 @@ namespace {
 using config::MapReader;
 using config::Range;
 
+void read_cpg(MapReader cpg, ScenarioSpec& spec) {
+  CpgInputSpec& in = spec.controller.cpg;
+  in.gait = cpg.choice("gait", {"walk", "trot", "pace", "bound"});
+  in.period = cpg.number_in("period", 0.0, Range::closed(0.0, 10.0));
+  in.drive = cpg.number_in("drive", in.drive, Range::above(0.0));
+  in.coupling_gain = cpg.number_in("coupling_gain", in.coupling_gain, Range::closed(0.0, 2.0));
+  in.feedback_gain = cpg.number_in("feedback_gain", in.feedback_gain, Range::closed(0.0, 5.0));
+
+  sim::ReflexCpgSpec& r = spec.controller.reflex;
+  const ParameterFile params = load_parameter_file(spec.controller.params_file);
+  r.reflex = params.params;
+  neural::MatsuokaParams neuron;
+  neuron.c = in.drive;
+  r.rhythm = neural::gait_network_spec(*neural::gait_from_name(in.gait), neuron, 1.0,
+                                       in.coupling_gain, 0.0);
+  if (in.period > 0.0) {
+    if (!neural::matsuoka_oscillates(neuron)) cpg.fail("period", "the RG neurons do not oscillate");
+    r.rhythm.time_scale = neural::time_scale_for_period(r.rhythm, in.period);
+  }
+  r.rhythm.feedback_gain = in.feedback_gain;
+  r.body_weight = spec.episode.model.total_mass() * spec.episode.world.gravity;
+}
+
 void read_controller(MapReader c, ScenarioSpec& spec) {
   ControllerSpec& out = spec.controller;
-  out.type = c.choice("type", {"posture", "none"});
+  out.type = c.choice("type", {"posture", "none", "muscle_stand", "reflex"});
   if (out.type == "posture") {
     out.posture.kp = c.numbers<3>("kp", out.posture.kp);
     out.posture.kd = c.numbers<3>("kd", out.posture.kd);
     for (int k = 0; k < 3; ++k)
       if (out.posture.kp[k] < 0 || out.posture.kd[k] < 0) c.fail("kp", "expected gains >= 0");
+  }
+  if ((out.type == "muscle_stand" || out.type == "reflex") && !spec.muscles)
+    c.fail("type", "controller '" + out.type + "' needs a model with a `muscles` block");
+  if (out.type == "muscle_stand") {
+    sim::MuscleStandGains& g = out.muscle_stand;
+    g.supporter_baseline =
+        c.number_in("supporter_baseline", g.supporter_baseline, Range::closed(0, 1));
+    g.other_baseline = c.number_in("other_baseline", g.other_baseline, Range::closed(0, 1));
+    g.force_feedback =
+        c.number_in("force_feedback", g.force_feedback, Range{0.0, 1.0, true, false});
+    g.stretch = c.number_in("stretch", g.stretch, Range::at_least(0));
+    g.stretch_velocity = c.number_in("stretch_velocity", g.stretch_velocity, Range::at_least(0));
+  }
+  if (out.type == "reflex") {
+    out.params_file = c.path("params");
+    read_cpg(c.map("cpg"), spec);
   }
 }
 
@@ -32,6 +74,11 @@ void read_output(MapReader o, OutputSpec& out) {
   out.snapshot_count = o.integer_in("snapshot_count", out.snapshot_count, Range::closed(1, 64));
   out.video_fps = o.number_in("video_fps", out.video_fps, Range::closed(1, 240));
   out.camera = o.choice("camera", out.camera, {"side", "front", "oblique"});
+  out.width = o.integer_in("width", out.width, Range::closed(16, 3840));
+  out.height = o.integer_in("height", out.height, Range::closed(16, 2160));
+  out.snapshot_rows = o.integer_in("snapshot_rows", out.snapshot_rows, Range::closed(1, 16));
+  out.snapshot_downsample =
+      o.integer_in("snapshot_downsample", out.snapshot_downsample, Range::closed(1, 8));
 }
 
 }  // namespace
@@ -49,6 +96,7 @@ ScenarioSpec load_scenario(const std::filesystem::path& file,
     root.fail("name", "expected a non-empty name without '/' (it names the output folder)");
   spec.model_file = root.path("model");
   spec.episode.model = load_model(spec.model_file);
+  spec.muscles = load_muscles(spec.model_file);
 
   sim::EpisodeSpec& ep = spec.episode;
   ep.duration = root.number_in("duration", 5.0, Range::above(0.0));

@@ -1,1 +1,2 @@
-# tests: targets are added here (see cmake/felis_helpers.cmake for felis_library / felis_test).
+# Whole-scenario tests (unit tests live beside the code they test).
+felis_test(scenario_run_test SOURCES scenario_run_test.cpp DEPS felis_scenarios)

@@ -25,6 +25,9 @@ class Controller {
   // values read after each update.
   virtual std::vector<std::string> channel_names() const { return {}; }
   virtual void channel_values(std::vector<double>& out) const { out.clear(); }
+  // The controller's own stance/swing decision per leg, when it makes one (then it is what
+  // `<leg>_stance` records); nullptr: the episode decides from the foot forces.
+  virtual const std::array<bool, body::kNumLegs>* stance_flags() const { return nullptr; }
   // The current stimulation of every muscle (eq 30's S); empty for torque controllers.
   virtual void stimulations(std::vector<double>& out) const { out.clear(); }
 };

@@ -122,9 +122,13 @@ EpisodeResult run_episode(const EpisodeSpec& spec, Controller& controller,
     cat.set_joint_torques(torques);
     cat.step();
     const body::Sensors& s = cat.sensors();
-    for (int leg = 0; leg < 4; ++leg) {
-      const double f = s.foot_force[leg] / weight;
-      stance[leg] = stance[leg] ? f > spec.stance.off : f > spec.stance.on;
+    if (const std::array<bool, 4>* own = controller.stance_flags()) {
+      stance = *own;
+    } else {
+      for (int leg = 0; leg < 4; ++leg) {
+        const double f = s.foot_force[leg] / weight;
+        stance[leg] = stance[leg] ? f > spec.stance.off : f > spec.stance.on;
+      }
     }
     if (observer) observer(cat);
     if (!sum.fell) {

@@ -1,0 +1,73 @@
+#include "engine/sim/reflex_cpg_controller.hpp"
+
+namespace felis::sim {
+namespace {
+
+neural::PatternFormationParams with_table_timing(neural::PatternFormationParams p,
+                                                 const reflex::ControllerParams& r) {
+  p.hindlimb.phi = {r.phi_1_H, r.phi_2_H};
+  p.hindlimb.psi = {r.psi_1_H, r.psi_2_H};
+  p.forelimb.phi = {r.phi_1_F, r.phi_2_F};
+  p.forelimb.psi = {r.psi_1_F, r.psi_2_F};
+  return p;
+}
+
+}  // namespace
+
+ReflexCpgController::ReflexCpgController(muscle::MuscleSetSpec muscles, const ReflexCpgSpec& spec)
+    : MuscleDrivenController(std::move(muscles), spec.initial_stimulation),
+      spec_(spec),
+      rhythm_(spec.rhythm),
+      pattern_(with_table_timing(spec.pattern, spec.reflex)),
+      stance_(spec.reflex, spec.body_weight) {
+  for (int i = 0; i < muscle::kNumMuscles; ++i)
+    inputs_.optimal_length[i] = this->muscles().spec().muscles[i].params.l_opt;
+}
+
+void ReflexCpgController::reset_controller(const body::Sensors&) {
+  rhythm_.reset();
+  pattern_.reset();
+  reflex_.reset();  // rebuilt, with fresh delay lines, at the first step
+  stance_.reset();
+}
+
+void ReflexCpgController::compute_stimulations(const body::Sensors& sensors, double dt,
+                                               Stimulations& out) {
+  if (!reflex_)
+    reflex_ = std::make_unique<reflex::ReflexController>(spec_.reflex, spec_.body_weight, dt);
+  const std::array<bool, 4>& stance = stance_.update(sensors.foot_force);
+  std::array<double, 4> contact{};
+  for (int leg = 0; leg < 4; ++leg) contact[leg] = stance[leg] ? 1.0 : 0.0;
+  rhythm_.step(dt, contact);
+  pattern_.step(dt, rhythm_.outputs());
+
+  inputs_.stance = stance;
+  inputs_.ground_force = sensors.foot_force;
+  for (int i = 0; i < muscle::kNumMuscles; ++i) inputs_.fibre_length[i] = muscles().l_ce(i);
+  for (int leg = 0; leg < 4; ++leg) inputs_.Y[leg] = {pattern_.Y(leg, 0), pattern_.Y(leg, 1)};
+  out = reflex_->step(inputs_);
+}
+
+std::vector<std::string> ReflexCpgController::controller_channel_names() const {
+  std::vector<std::string> names;
+  for (const char* leg : muscle::kLegNames) {
+    const std::string l = leg;
+    names.push_back(l + "_rg");
+    names.push_back(l + "_pf1");
+    names.push_back(l + "_pf2");
+    names.push_back(l + "_swing_law");
+  }
+  return names;
+}
+
+void ReflexCpgController::controller_channel_values(std::vector<double>& out) const {
+  out.clear();
+  for (int leg = 0; leg < 4; ++leg) {
+    out.push_back(rhythm_.output(leg));
+    out.push_back(pattern_.Y(leg, 0));
+    out.push_back(pattern_.Y(leg, 1));
+    out.push_back(stance_.stance()[leg] ? 0.0 : 1.0);
+  }
+}
+
+}  // namespace felis::sim

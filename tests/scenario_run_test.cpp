@@ -1,0 +1,86 @@
+// Whole-scenario tests: the committed configs run end to end and do what they promise.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/neural/phase_analysis.hpp"
+#include "scenarios/controller_factory.hpp"
+#include "scenarios/scenario_loader.hpp"
+
+namespace felis {
+namespace {
+
+const std::filesystem::path kConfigs = std::filesystem::path(FELIS_SOURCE_DIR) / "configs";
+
+sim::EpisodeResult run(const std::string& file, const std::vector<std::string>& overrides = {}) {
+  const scenarios::ScenarioSpec spec = scenarios::load_scenario(kConfigs / file, overrides);
+  std::unique_ptr<sim::Controller> controller = scenarios::make_controller(spec);
+  return sim::run_episode(spec.episode, *controller);
+}
+
+// The standing criteria: 5 s up, all four feet in stance carrying the weight, torso height
+// within 15 % of the reference.
+void expect_standing(const sim::EpisodeResult& r) {
+  const sim::Summary& s = r.summary;
+  EXPECT_FALSE(s.fell) << s.fall_reason << " at " << s.t_stop;
+  EXPECT_NEAR(s.torso_height_mean, s.reference_height, 0.15 * s.reference_height);
+  double grf = 0.0;
+  for (int leg = 0; leg < 4; ++leg) {
+    EXPECT_EQ(s.stance_fraction_end[leg], 1.0) << leg;
+    grf += s.grf_mean[leg];
+  }
+  EXPECT_NEAR(grf, s.mass * 9.81, 0.05 * s.mass * 9.81);  // time-averaged, so with sway
+}
+
+TEST(Scenario, StandOnPostureHarness) { expect_standing(run("stand.yaml")); }
+
+TEST(Scenario, StandOnMusclesAlone) {
+  const sim::EpisodeResult r = run("stand_muscles.yaml");
+  expect_standing(r);
+  // The torques are the muscles' (no joint motor): some muscle carries real force.
+  const sim::Recording& rec = r.recording;
+  EXPECT_GT(rec.at(rec.rows() - 1, rec.column("LH_VA_force")), 10.0);
+  EXPECT_GT(rec.at(rec.rows() - 1, rec.column("LF_EE_force")), 5.0);
+}
+
+struct RhythmStats {
+  double period = 0.0;
+  std::array<neural::PhaseOffsetStatistics, 4> offset;  // relative to LH
+};
+
+RhythmStats rhythm(const sim::Recording& rec, double from) {
+  const std::vector<double> t = rec.series("t");
+  std::array<std::vector<double>, 4> events;
+  for (int leg = 0; leg < 4; ++leg)
+    events[leg] =
+        neural::upward_crossing_times(t, rec.series(std::string(body::kLegNames[leg]) + "_rg"));
+  RhythmStats s;
+  s.period = neural::mean_period(events[body::LH], from);
+  for (int leg = 0; leg < 4; ++leg)
+    s.offset[leg] = neural::phase_offset(events[body::LH], events[leg], from);
+  return s;
+}
+
+// The RG network runs whatever the body does; an upright torso is held by the posture-free
+// reflex controller only as well as it can, so these tests look at the neural outputs alone.
+TEST(Scenario, WalkAndTrotRhythmsHoldTheirFootfallOffsets) {
+  const std::vector<std::string> longer{"duration=6"};
+  const RhythmStats walk = rhythm(run("walk.yaml", longer).recording, 2.0);
+  // Lateral-sequence walk: LF 0.25, RH 0.5, RF 0.75 cycles after LH (within 0.1).
+  EXPECT_NEAR(walk.offset[body::LF].mean, 0.25, 0.1);
+  EXPECT_NEAR(walk.offset[body::RH].mean, 0.5, 0.1);
+  EXPECT_NEAR(walk.offset[body::RF].mean, 0.75, 0.1);
+  const RhythmStats trot = rhythm(run("trot.yaml", longer).recording, 2.0);
+  // Trot: RF with LH (0, i.e. near 0 or 1 on the circle), LF and RH at 0.5.
+  EXPECT_LT(std::min(trot.offset[body::RF].mean, 1.0 - trot.offset[body::RF].mean), 0.1);
+  EXPECT_NEAR(trot.offset[body::LF].mean, 0.5, 0.1);
+  EXPECT_NEAR(trot.offset[body::RH].mean, 0.5, 0.1);
+  const RhythmStats slow = rhythm(run("slow.yaml", longer).recording, 2.0);
+  // The slow walk's period is clearly longer than the walk's (the scenario asks 1.3 s vs 0.9 s).
+  EXPECT_GT(slow.period, 1.2 * walk.period);
+  EXPECT_NEAR(walk.period, 0.9, 0.05);
+  EXPECT_NEAR(slow.period, 1.3, 0.05);
+}
+
+}  // namespace
+}  // namespace felis
