@@ -15,7 +15,7 @@
 # signals l in metres of l_CE - l_opt (options.length_measure), l_off in the same unit as l.
 # Stimulations S are dimensionless in [0.01, 1]. Delays in seconds.
 #
-# Table I resolution (full reasoning: docs/parts/reflex.md):
+# Table I resolution (full reasoning: docs/model.md (Reflex laws)):
 #  - Rows printing two symbols with one value are ONE parameter (options.shared_table_rows: tied):
 #    the second symbol carries no range and copies the first at run time.
 #  - The 0.5-3.5 row printed "G_BFA^L, G_IP^L" in the force-gain block is G_BFA^F, G_IP^F (eqs 8-9).

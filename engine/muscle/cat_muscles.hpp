@@ -1,5 +1,5 @@
 // The default cat muscle set (4 kg cat), the same numbers as configs/models/muscles.part.yaml.
-// Derivations: docs/parts/muscle.md "Cat parameters". The YAML is the source of truth once the
+// Derivations: docs/model.md (Muscles) "Cat parameters". The YAML is the source of truth once the
 // model loader exists; this built-in copy lets tests and benches run without a config file.
 #pragma once
 

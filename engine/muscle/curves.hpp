@@ -1,6 +1,6 @@
 // Normalised Hill-type muscle curves of Geyer & Herr (2010), as used by every MTU in felis.
 //
-// Normalised quantities (docs/parts/muscle.md, "Curves"):
+// Normalised quantities (docs/model.md (Muscles), "Curves"):
 //   l   = l_CE / l_opt                        fibre length
 //   v   = v_CE / (l_opt * v_max)              fibre velocity, v < 0 shortening, v > 0 lengthening
 //   eps = (l_SE - l_slack) / l_slack          tendon strain
@@ -57,7 +57,7 @@ inline double force_velocity_at_cap(const CurveParams& p) {
   return force_velocity(p.lengthening_velocity_cap, p);
 }
 
-// Exact algebraic inverse of force_velocity, v = f_v^{-1}(f), derived in docs/parts/muscle.md:
+// Exact algebraic inverse of force_velocity, v = f_v^{-1}(f), derived in docs/model.md (Muscles):
 //   f < 1 (shortening):  f (1 - K v) = 1 + v            ->  v = (f - 1) / (1 + K f)
 //   f >= 1 (lengthening): (f - N)(1 + a v) = (N - 1)(v - 1), a = 7.56 K
 //                                                         ->  v = (f - 1) / ((N - 1) + a (N - f))

@@ -1,4 +1,4 @@
-// Curve values checked against hand evaluation of Geyer & Herr (2010), docs/parts/muscle.md.
+// Curve values checked against hand evaluation of Geyer & Herr (2010), docs/model.md (Muscles).
 #include "engine/muscle/curves.hpp"
 
 #include <gtest/gtest.h>

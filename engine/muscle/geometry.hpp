@@ -4,7 +4,7 @@
 // segment so that its distal end moves backward; zero = segment hanging straight down.
 // A positive joint torque increases the joint angle.
 //
-// Per crossing j (docs/parts/muscle.md "Geometry"):
+// Per crossing j (docs/model.md (Muscles) "Geometry"):
 //   arm         r_j(phi) = r                         (constant)
 //               r_j(phi) = r cos(phi - phi_max)      (cosine)
 //   torque      tau_j = sign_j * rho_j * r_j(phi_j) * F            (rho_scales_torque = true)

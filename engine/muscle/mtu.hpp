@@ -4,7 +4,7 @@
 // Per step: activation follows dA/dt = (S - A) / tau (exact exponential update for the step); the
 // force balance f_v = (f_se + f_be) / (A f_l + f_pe) is solved for the fibre velocity through the
 // exact inverse of f_v; l_CE is integrated (backward Euler by default, see MtuNumerics and
-// docs/parts/muscle.md "Integration"). The MTU force is the tendon force F = F_max f_se.
+// docs/model.md (Muscles) "Integration"). The MTU force is the tendon force F = F_max f_se.
 #pragma once
 
 #include "engine/muscle/curves.hpp"

@@ -1,5 +1,5 @@
 // The cat's 20-muscle set: layout, initialisation without transients, torque assembly, and the
-// standing strength check of docs/parts/muscle.md.
+// standing strength check of docs/model.md (Muscles).
 #include "engine/muscle/muscle_set.hpp"
 
 #include <gtest/gtest.h>
@@ -89,7 +89,7 @@ TEST(MuscleSet, TorquesAreSignedArmTimesForceSummedPerJoint) {
   double tau[kNumJoints];
   for (int j = 0; j < kNumJoints; ++j) tau[j] = 100.0 + j;  // step() adds into this
   set.step(0.001, stim, q.data(), tau);
-  // Hand assembly from the brief's sign table with the default arms (docs/parts/muscle.md):
+  // Hand assembly from the brief's sign table with the default arms (docs/model.md (Muscles)):
   auto F = [&](int leg, int k) { return set.force(muscle_index(leg, k)); };
   for (int leg : {2, 3}) {  // hindlimbs: IP -hip, BFA +hip, BFP +hip +knee, VA -knee
     EXPECT_NEAR(tau[3 * leg + 0] - (100.0 + 3 * leg),

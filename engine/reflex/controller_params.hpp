@@ -12,7 +12,7 @@
 // fields the paper does not print carry our documented choice. Units of the gains follow the
 // signal units chosen in InterpretationOptions: "per F" means per force-signal unit (default:
 // per body weight), "per l" per length-signal unit (default: metre of l_CE - l_opt).
-// How each ambiguity was read and why: docs/parts/reflex.md.
+// How each ambiguity was read and why: docs/model.md (Reflex laws).
 #pragma once
 
 #include <functional>
@@ -156,7 +156,7 @@ struct ControllerParams {
   double G_WF_Y = 0.095;  // [-] WF gain, eq 27 (Table I 2nd "G_EF^Y, G_EE^Y" read as wrist: 0.095)
   double G_WE_Y = 0.095;  // [-] WE drive by Y_WE, eq 26 (tied to G_WF_Y)
 
-  // --- Baseline stimulations S_0 (not in Table I; our choice, docs/parts/reflex.md) ---
+  // --- Baseline stimulations S_0 (not in Table I; our choice, docs/model.md (Reflex laws)) ---
   double S0_IP = 0.05;   // [-] tonic stimulation, iliopsoas
   double S0_BFA = 0.05;  // [-] biceps femoris anterior
   double S0_BFP = 0.05;  // [-] biceps femoris posterior

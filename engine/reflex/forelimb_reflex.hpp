@@ -8,7 +8,7 @@
 
 namespace felis::reflex {
 
-// The forelimb analogue of the paper's hindlimb afferents (docs/parts/reflex.md):
+// The forelimb analogue of the paper's hindlimb afferents (docs/model.md (Reflex laws)):
 // A = contralateral forelimb, B = ipsilateral hindlimb, C = contralateral hindlimb.
 struct ForelimbInputs {
   // Force signals, in the unit of params.options.force_measure (default: per body weight).

@@ -1,6 +1,6 @@
 // The paper's two optimisation objectives F1, F2 (eqs 28-33), as pure functions over plain
 // accumulated series, plus an accumulator fed once per control sample. Both objectives are
-// minimised. How each ambiguous equation is read: docs/parts/reflex.md.
+// minimised. How each ambiguous equation is read: docs/model.md (Reflex laws).
 #pragma once
 
 #include <array>
