@@ -60,6 +60,21 @@ double soft_limit_torque(const JointSpec& joint, double angle, double velocity) 
   return 0.0;
 }
 
+// The ground plane, with a broadphase box that is the half-space below it (flat ground only).
+// btStaticPlaneShape reports an infinite box, so every collider (torso, thighs, ...) is paired with
+// the ground and goes through the narrowphase every step, however high it is. Bullet makes contact
+// points only closer than the breaking threshold, and every collider box is conservative and grown
+// by that threshold, so the pairs dropped here are exactly those that could have no contact point:
+// the contacts are the same, only cheaper to find (docs/performance.md).
+class FlatGroundShape : public btStaticPlaneShape {
+ public:
+  FlatGroundShape() : btStaticPlaneShape(btVector3(0, 0, 1), 0.0) {}
+  void getAabb(const btTransform& t, btVector3& aabb_min, btVector3& aabb_max) const override {
+    btStaticPlaneShape::getAabb(t, aabb_min, aabb_max);
+    aabb_max.setZ(t.getOrigin().z() + getPlaneConstant());
+  }
+};
+
 }  // namespace
 
 struct CatBody::Impl {
@@ -105,12 +120,18 @@ struct CatBody::Impl {
 
   void build_ground() {
     const btVector3 normal(-std::sin(world.slope), 0.0, std::cos(world.slope));
-    btCollisionShape* plane = keep(new btStaticPlaneShape(normal, 0.0));
+    // A sloped plane's half-space is unbounded in z: it keeps Bullet's infinite box.
+    btCollisionShape* plane =
+        keep(world.slope == 0.0 ? static_cast<btCollisionShape*>(new FlatGroundShape())
+                                : new btStaticPlaneShape(normal, 0.0));
     btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, plane);
     ground = std::make_unique<btRigidBody>(info);
     ground->setFriction(world.friction);
     ground->setRestitution(0.0);
     dynamics.addRigidBody(ground.get(), kGroundGroup, kBodyGroup);
+    // The ground never moves: its box is computed once, not every step. The animal's colliders
+    // are active (the multibody cannot sleep), so theirs are still updated every step.
+    dynamics.setForceUpdateAllAabbs(false);
   }
 
   void build_cat() {
@@ -155,11 +176,15 @@ struct CatBody::Impl {
       for (int k = 0; k < kJointsPerLeg; ++k) {
         const SegmentSpec& seg = spec.segments[k];
         btCollisionShape* capsule = keep(new btCapsuleShapeZ(seg.radius, seg.length));
-        if (k < kJointsPerLeg - 1) {
+        // The foot is the segment's capsule plus a pad sphere centred on its distal end. A pad no
+        // wider than the capsule lies inside the capsule's end cap, so the union is the capsule
+        // itself: then the capsule alone is the collider (the same surface, one contact manifold
+        // instead of a compound's two; docs/performance.md).
+        const bool pad_inside_capsule = spec.foot_radius <= seg.radius;
+        if (k < kJointsPerLeg - 1 || pad_inside_capsule) {
           add_collider(kJointsPerLeg * leg + k, capsule);
           continue;
         }
-        // The foot: the segment's capsule plus a pad sphere at its distal end.
         auto* foot = new btCompoundShape(/*enableDynamicAabbTree=*/false, 2);
         keep(foot);
         btTransform t;
@@ -246,6 +271,7 @@ struct CatBody::Impl {
     const int manifolds = dispatcher.getNumManifolds();
     for (int m = 0; m < manifolds; ++m) {
       const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+      if (manifold->getNumContacts() == 0) continue;
       const btCollisionObject* a = manifold->getBody0();
       const btCollisionObject* b = manifold->getBody1();
       const btCollisionObject* other = a == ground.get() ? b : (b == ground.get() ? a : nullptr);
@@ -267,6 +293,7 @@ struct CatBody::Impl {
 
   BodyState state() const {
     BodyState out;
+    out.shapes.reserve(1 + kNumJoints + kNumLegs);  // torso, segments, foot pads
     out.time = sensors.time;
     out.torso_position = sensors.torso_position;
     out.ground_normal = {-std::sin(world.slope), 0.0, std::cos(world.slope)};

@@ -22,12 +22,13 @@ TEST(CatBody, TotalMassIsSumOfParts) {
 
 TEST(CatBody, StandingHeightFromForwardKinematics) {
   const ModelSpec model = test_cat();
-  // Hindlimb: 0.104 cos40 + 0.111 cos50 + 0.065 cos20 + pad 0.008 + hip 0.02 below torso centre.
+  // Hindlimb: 0.104 cos40 + 0.111 cos50 + 0.065 cos20 + 0.009 (the foot capsule's end cap, wider
+  // than the 0.008 pad) + hip 0.02 below torso centre.
   const double hind = 0.104 * std::cos(deg(40)) + 0.111 * std::cos(deg(50)) +
-                      0.065 * std::cos(deg(20)) + 0.008 + 0.02;
-  // Forelimb: 0.0957 cos35 + 0.0848 cos5 + 0.035 cos20 + 0.008 + 0.036.
+                      0.065 * std::cos(deg(20)) + 0.009 + 0.02;
+  // Forelimb: 0.0957 cos35 + 0.0848 cos5 + 0.035 cos20 + 0.009 (paw cap) + 0.036.
   const double fore = 0.0957 * std::cos(deg(35)) + 0.0848 * std::cos(deg(5)) +
-                      0.035 * std::cos(deg(20)) + 0.008 + 0.036;
+                      0.035 * std::cos(deg(20)) + 0.009 + 0.036;
   EXPECT_NEAR(standing_torso_height(model), std::max(hind, fore), 1e-12);
   CatBody body(model, WorldSpec{});
   EXPECT_NEAR(body.sensors().torso_position[2], std::max(hind, fore), 1e-9);

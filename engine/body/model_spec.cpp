@@ -29,7 +29,9 @@ double standing_torso_height(const ModelSpec& model) {
     const std::array<double, 3> ref{leg.joints[0].reference, leg.joints[1].reference,
                                     leg.joints[2].reference};
     const Vec3 foot = distal_offset(leg, ref);
-    height = std::max(height, -foot[2] + leg.foot_radius);
+    // The foot's lowest surface: its pad sphere, or the capsule's end cap if that is wider.
+    const double pad = std::max(leg.foot_radius, leg.segments[2].radius);
+    height = std::max(height, -foot[2] + pad);
   }
   return height;
 }

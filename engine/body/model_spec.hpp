@@ -94,8 +94,8 @@ constexpr std::array<const char*, 3> kHindlimbJointNames{"hip", "knee", "ankle"}
 // given three joint angles (forward kinematics of the planar chain).
 Vec3 distal_offset(const LegSpec& leg, const std::array<double, 3>& joint_angles);
 
-// Torso COM height above flat ground at which the lowest foot pad just touches it, in the reference
-// posture with the torso level.
+// Torso COM height above flat ground at which the lowest foot just touches it (pad sphere or the
+// foot capsule's end cap, whichever is wider), in the reference posture with the torso level.
 double standing_torso_height(const ModelSpec& model);
 
 inline bool is_forelimb(int leg) { return leg == LF || leg == RF; }
