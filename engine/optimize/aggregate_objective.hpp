@@ -1,0 +1,35 @@
+// Several objectives (e.g. one episode per gait pattern) combined into one (F1, F2).
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/optimize/objective.hpp"
+
+namespace felis::optimize {
+
+/// How per-scenario (F1, F2) pairs become one pair (config key `aggregate`).
+enum class Aggregate {
+  sum,   ///< F_k = sum over scenarios of F_k (default): every pattern counts, trade-offs allowed.
+  worst  ///< F_k = max over scenarios of F_k, each objective separately (the weakest pattern).
+};
+
+/// Parses "sum" or "worst"; throws std::invalid_argument otherwise.
+Aggregate parse_aggregate(const std::string& word);
+
+/// Evaluates x on every part and combines the results. All parts must share one dimension.
+class AggregateObjective : public Objective {
+ public:
+  /// Throws std::invalid_argument for an empty list or parts of different dimensions.
+  AggregateObjective(std::vector<std::shared_ptr<const Objective>> parts, Aggregate mode);
+  std::size_t dimension() const override;
+  std::array<double, 2> evaluate(const std::vector<double>& x) const override;
+
+ private:
+  std::vector<std::shared_ptr<const Objective>> parts_;
+  Aggregate mode_;
+};
+
+}  // namespace felis::optimize

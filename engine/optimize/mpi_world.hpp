@@ -1,0 +1,67 @@
+// The MPI job of `felis optimize --mpi`: initialisation and finalisation, this process's rank,
+// and how the job ends. This header does not include mpi.h (only engine/optimize's mpi_*.cpp
+// files do); in a build without MPI, every entry point but mpi_available() throws
+// MpiUnavailable. Protocol and fault behaviour: docs/cluster.md.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace felis::optimize {
+
+/// True if this build of felis has MPI (CMake found it at configure time).
+bool mpi_available();
+
+/// Thrown when MPI is asked for but this felis was built without it.
+class MpiUnavailable : public std::runtime_error {
+ public:
+  MpiUnavailable();
+};
+
+/// Thrown on rank 0 when the job is being torn down under it: mpirun (or SLURM) sent SIGTERM or
+/// SIGINT, which OpenMPI does when another rank has died. Raised at the next wait for a message,
+/// so never in the middle of writing a file.
+class MpiTornDown : public std::runtime_error {
+ public:
+  explicit MpiTornDown(int signal_number);
+};
+
+/// An MPI operation failed (communication errors are returned, not fatal, in felis).
+class MpiFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// One MPI job, from MPI_Init_thread (MPI_THREAD_FUNNELED: only the main thread talks MPI) to
+/// MPI_Finalize. One per process. On rank 0 it catches SIGTERM and SIGINT (see MpiTornDown).
+class MpiWorld {
+ public:
+  /// Initialises MPI (a process started without mpirun is a job of one rank). Throws
+  /// MpiUnavailable without MPI, MpiFailure if initialisation fails.
+  MpiWorld();
+  /// Rank 0: tells the workers to stop if nobody has (stop_workers), then finalises. After a
+  /// tear-down (MpiTornDown) it does not finalise: the other ranks are gone or going.
+  ~MpiWorld();
+  MpiWorld(const MpiWorld&) = delete;
+  MpiWorld& operator=(const MpiWorld&) = delete;
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  /// Rank 0 runs the optimiser and writes every file; the others evaluate.
+  bool is_coordinator() const { return rank_ == 0; }
+
+  /// Rank 0: sends every worker rank the stop message (once; later calls do nothing).
+  void stop_workers();
+
+  /// Rank 0: throws MpiTornDown if SIGTERM or SIGINT has arrived.
+  static void throw_if_torn_down();
+  /// True once SIGTERM or SIGINT has arrived on rank 0.
+  static bool torn_down();
+
+ private:
+  int rank_ = 0;
+  int size_ = 1;
+  bool workers_stopped_ = false;
+};
+
+}  // namespace felis::optimize

@@ -1,0 +1,7 @@
+#include "engine/optimize/objective.hpp"
+
+namespace felis::optimize {
+
+Objective::~Objective() = default;
+
+}  // namespace felis::optimize
