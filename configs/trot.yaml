@@ -22,3 +22,6 @@ controller:
 output:
   timeseries: true
   summary: true
+  plots: true        # torso.png, torque.png, pf.png, gait.png
+  snapshots: true    # snapshots.png
+  video: true        # video.mp4 (30 fps, real-time length)

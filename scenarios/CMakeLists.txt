@@ -3,15 +3,27 @@ add_subdirectory(config)
 
 felis_library(felis_scenarios
   SOURCES model_loader.cpp scenario_loader.cpp controller_factory.cpp summary_writer.cpp
-          runner.cpp bench_command.cpp validate_command.cpp muscle_loader.cpp parameter_file.cpp
-  DEPS felis_config felis_sim)
+          runner.cpp bench_command.cpp muscle_loader.cpp parameter_file.cpp
+          muscle_bench_scenario.cpp
+          run_outputs.cpp pareto_record.cpp figures_metrics.cpp figures_command.cpp
+  DEPS felis_config felis_sim felis_render)
+
+# `felis optimize` (engine/optimize underneath) and `felis validate`, which knows every file kind.
+felis_library(felis_optimize_command
+  SOURCES optimize_loader.cpp optimize_command.cpp episode_objective.cpp validate_command.cpp
+  DEPS felis_scenarios felis_optimize)
 
 add_executable(felis main.cpp)
 target_compile_options(felis PRIVATE ${FELIS_WARNINGS})
-target_link_libraries(felis PRIVATE felis_scenarios CLI11::CLI11)
+target_link_libraries(felis PRIVATE felis_scenarios felis_optimize_command CLI11::CLI11)
 set_target_properties(felis PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 felis_test(scenarios_test SOURCES model_loader_test.cpp scenario_loader_test.cpp muscle_loader_test.cpp
-           parameter_file_test.cpp
+           parameter_file_test.cpp muscle_bench_scenario_test.cpp
            DEPS felis_scenarios)
 
+felis_test(scenarios_figures_test SOURCES run_outputs_test.cpp figures_command_test.cpp
+           DEPS felis_scenarios)
+
+felis_test(optimize_command_test SOURCES optimize_loader_test.cpp optimize_command_test.cpp
+           DEPS felis_optimize_command)

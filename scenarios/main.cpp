@@ -5,6 +5,9 @@
 
 #include "scenarios/bench_command.hpp"
 #include "scenarios/config/config_error.hpp"
+#include "scenarios/figures_command.hpp"
+#include "scenarios/muscle_bench_scenario.hpp"
+#include "scenarios/optimize_command.hpp"
 #include "scenarios/runner.hpp"
 #include "scenarios/scenario_loader.hpp"
 #include "scenarios/validate_command.hpp"
@@ -47,6 +50,39 @@ int main(int argc, char** argv) {
   bench->add_option("--repeats", bench_options.repeats, "Timed runs (median reported)")
       ->capture_default_str();
 
+  CLI::App* figures = app.add_subcommand("figures", "Regenerate the paper's figures 4-8");
+  scenarios::FiguresOptions figures_options;
+  std::vector<std::string> figure_scenarios;
+  std::string figures_out = figures_options.out_dir.string();
+  std::string figures_record = figures_options.optimization.string();
+  std::string figures_check;
+  bool figures_no_video = false;
+  figures->add_option("--out", figures_out, "Output folder")->capture_default_str();
+  figures->add_option("--scenario", figure_scenarios,
+                      "Gait scenario (repeatable; default configs/walk, slow, trot .yaml)");
+  figures->add_option("--set", figures_options.overrides, "Override for every scenario");
+  figures->add_option("--optimization", figures_record, "Optimisation record for fig4")
+      ->capture_default_str();
+  figures
+      ->add_option("--generations", figures_options.pareto_generations, "Generations drawn in fig4")
+      ->capture_default_str();
+  figures->add_option("--check", figures_check, "Fail if metrics.yaml drifts from this file");
+  figures->add_flag("--skip-missing", figures_options.skip_missing,
+                    "Skip figures whose inputs are missing instead of failing");
+  figures->add_flag("--no-video", figures_no_video, "Do not write the gait runs' videos");
+
+  CLI::App* optimize = app.add_subcommand("optimize", "NSGA-II over a parameter set (pagmo2)");
+  scenarios::OptimizeCommandOptions optimize_options;
+  std::string optimize_file;
+  optimize->add_option("file", optimize_file, "Optimisation YAML (configs/optimize.yaml)")
+      ->required();
+  optimize->add_option("--out", out_dir, "Output folder (default results/optimization/<name>/)");
+  optimize->add_option("--threads", optimize_options.threads, "Evaluation threads (0 = all cores)");
+  optimize->add_flag("--resume", optimize_options.resume, "Continue from the folder's checkpoint");
+  optimize->add_flag("--mpi", optimize_options.mpi,
+                     "Under mpirun: rank 0 optimises, the others evaluate (docs/cluster.md)");
+  optimize->add_option("--set", optimize_options.overrides, "Override: dotted.key=value");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -55,6 +91,17 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*run && scenarios::is_muscle_bench(scenario_file)) {
+      const scenarios::MuscleBenchSpec bench_spec =
+          scenarios::load_muscle_bench(scenario_file, overrides);
+      const std::filesystem::path dir =
+          out_dir.empty() ? std::filesystem::path("results/runs") / bench_spec.name
+                          : std::filesystem::path(out_dir);
+      const muscle::BenchSample last = scenarios::run_muscle_bench_scenario(bench_spec, dir);
+      std::cout << "felis run: " << bench_spec.name << ": muscle bench, final force " << last.force
+                << " N -> " << dir.string() << "\n";
+      return kOk;
+    }
     if (*run) {
       const scenarios::ScenarioSpec spec = scenarios::load_scenario(scenario_file, overrides);
       scenarios::RunOptions options;
@@ -68,6 +115,25 @@ int main(int argc, char** argv) {
                 << ", distance " << result.summary.distance << " m -> " << options.out_dir.string()
                 << "\n";
       return kOk;
+    }
+    if (*optimize) {
+      optimize_options.file = optimize_file;
+      optimize_options.out_dir = out_dir;
+      optimize_options.progress = &std::cerr;
+      const scenarios::OptimizeCommandResult r = scenarios::run_optimize_command(optimize_options);
+      if (r.worker) return kOk;  // an MPI worker rank: rank 0 reports
+      std::cout << "felis optimize: " << r.result.pareto.size() << " solutions on the front after "
+                << r.result.generations_done << " generations -> " << r.out_dir.string() << "\n";
+      return kOk;
+    }
+    if (*figures) {
+      figures_options.out_dir = figures_out;
+      figures_options.optimization = figures_record;
+      figures_options.check = figures_check;
+      figures_options.video = !figures_no_video;
+      if (!figure_scenarios.empty())
+        figures_options.scenarios.assign(figure_scenarios.begin(), figure_scenarios.end());
+      return scenarios::run_figures_command(figures_options);
     }
     if (*validate) return scenarios::validate_files(validate_files, overrides) ? kOk : kBadInput;
     if (*bench) {

@@ -1,19 +1,36 @@
 #include "scenarios/runner.hpp"
 
+#include <cstdio>
+
 #include "engine/sim/recording.hpp"
 #include "scenarios/controller_factory.hpp"
+#include "scenarios/run_outputs.hpp"
 #include "scenarios/summary_writer.hpp"
 
 namespace felis::scenarios {
 
 sim::EpisodeResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   std::unique_ptr<sim::Controller> controller = make_controller(spec);
-  sim::EpisodeResult result = sim::run_episode(spec.episode, *controller);
+  // Pictures only when asked for and not --no-render: otherwise no renderer, no observer.
+  std::unique_ptr<RunRenderer> pictures;
+  if (options.render && (spec.output.snapshots || spec.output.video))
+    pictures = std::make_unique<RunRenderer>(spec.output, options.out_dir, spec.episode.duration,
+                                             spec.episode.world.timestep, options.progress);
+  sim::EpisodeResult result = sim::run_episode(
+      spec.episode, *controller, pictures ? pictures->observer() : sim::StepObserver{});
   std::filesystem::create_directories(options.out_dir);
-  if (spec.output.timeseries) result.recording.write_csv(options.out_dir / "timeseries.csv");
+  const std::filesystem::path csv = options.out_dir / "timeseries.csv";
+  if (spec.output.timeseries || spec.output.plots) result.recording.write_csv(csv);
   if (spec.output.summary)
     sim::write_file_atomically(options.out_dir / "summary.yaml",
                                format_summary(spec.name, result.summary));
+  if (pictures) pictures->finish();
+  if (spec.output.plots) {
+    const PlotReport plots = write_run_plots(csv, options.out_dir);
+    if (options.progress)
+      for (const std::string& skipped : plots.skipped)
+        std::fprintf(stderr, "felis run: plot skipped: %s\n", skipped.c_str());
+  }
   return result;
 }
 

@@ -5,6 +5,10 @@
 #include "scenarios/config/config_error.hpp"
 #include "scenarios/config/document.hpp"
 #include "scenarios/model_loader.hpp"
+#include "scenarios/muscle_bench_scenario.hpp"
+#include "scenarios/muscle_loader.hpp"
+#include "scenarios/optimize_loader.hpp"
+#include "scenarios/parameter_file.hpp"
 #include "scenarios/scenario_loader.hpp"
 
 namespace felis::scenarios {
@@ -14,6 +18,9 @@ namespace {
 std::string file_kind(const std::string& file) {
   const config::Document doc = config::Document::load(file);
   if (doc.root().has("torso")) return "model";
+  if (doc.root().has("population")) return "optimization";
+  if (doc.root().has("parameters")) return "parameters";
+  if (doc.root().has("kind") && doc.root().string("kind") == "muscle") return "muscle bench";
   return "scenario";
 }
 
@@ -25,10 +32,18 @@ bool validate_files(const std::vector<std::string>& files,
   for (const std::string& file : files) {
     try {
       const std::string kind = file_kind(file);
-      if (kind == "model")
+      if (kind == "model") {
         load_model(file);
-      else
+        load_muscles(file);
+      } else if (kind == "optimization") {
+        load_optimize_spec(file, overrides);
+      } else if (kind == "parameters") {
+        load_parameter_file(file);
+      } else if (kind == "muscle bench") {
+        load_muscle_bench(file, overrides);
+      } else {
         load_scenario(file, overrides);
+      }
       std::cout << file << ": ok (" << kind << ")\n";
     } catch (const config::ConfigError& e) {
       std::cerr << e.what() << "\n";

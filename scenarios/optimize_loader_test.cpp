@@ -1,0 +1,114 @@
+#include "scenarios/optimize_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "scenarios/config/config_error.hpp"
+
+namespace felis::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kConfigs = fs::path(FELIS_SOURCE_DIR) / "configs";
+
+// Writes `text` as a file inside configs/ (so that walk.yaml etc. resolve) and returns its path.
+fs::path write_config(const std::string& name, const std::string& text) {
+  const fs::path folder = fs::temp_directory_path() / "felis_optimize_loader_test";
+  fs::create_directories(folder);
+  const fs::path file = folder / name;
+  std::ofstream(file) << text;
+  return file;
+}
+
+std::string error_of(const fs::path& file, const std::vector<std::string>& overrides = {}) {
+  try {
+    load_optimize_spec(file, overrides);
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+const std::string kZdt1 =
+    "name: tiny\nproblem: zdt1\nzdt1_dimension: 4\npopulation: 8\ngenerations: 3\nseed: 7\n";
+
+TEST(LoadOptimizeSpec, ReadsThePaperFile) {
+  const OptimizeSpec spec = load_optimize_spec(kConfigs / "optimize.yaml");
+  EXPECT_EQ(spec.name, "paper");
+  EXPECT_EQ(spec.problem, OptimizeProblem::episodes);
+  // The paper's settings (section IV).
+  EXPECT_EQ(spec.settings.population, 128u);
+  EXPECT_EQ(spec.settings.generations, 200u);
+  EXPECT_DOUBLE_EQ(spec.settings.crossover_probability, 0.3);
+  EXPECT_DOUBLE_EQ(spec.settings.mutation_probability, 0.3);
+  EXPECT_DOUBLE_EQ(spec.duration, 5.0);
+  EXPECT_EQ(spec.aggregate, optimize::Aggregate::sum);
+  ASSERT_EQ(spec.scenarios.size(), 3u);
+  for (const ScenarioSpec& scenario : spec.scenarios) {
+    EXPECT_TRUE(scenario.episode.stop_on_fall);
+    EXPECT_DOUBLE_EQ(scenario.episode.duration, 5.0);
+  }
+  // The paper counts 32 free parameters (8 PF + 24 reflex); configs/params/paper.yaml frees 32.
+  EXPECT_EQ(spec.free_parameters.size(), 32u);
+  EXPECT_EQ(spec.free_parameters.front().name, "phi_1_H");
+  EXPECT_DOUBLE_EQ(spec.free_parameters.front().lower, -2.0);
+  EXPECT_DOUBLE_EQ(spec.free_parameters.front().upper, 10.0);
+}
+
+TEST(LoadOptimizeSpec, OverridesChangeSettingsAndDuration) {
+  const OptimizeSpec spec = load_optimize_spec(
+      kConfigs / "optimize.yaml", {"population=8", "generations=6", "seed=7", "duration=1",
+                                   "aggregate=worst", "crossover.probability=0.5"});
+  EXPECT_EQ(spec.settings.population, 8u);
+  EXPECT_EQ(spec.settings.generations, 6u);
+  EXPECT_EQ(spec.settings.seed, 7u);
+  EXPECT_DOUBLE_EQ(spec.settings.crossover_probability, 0.5);
+  EXPECT_EQ(spec.aggregate, optimize::Aggregate::worst);
+  for (const ScenarioSpec& scenario : spec.scenarios) {
+    EXPECT_DOUBLE_EQ(scenario.episode.duration, 1.0);
+  }
+}
+
+TEST(LoadOptimizeSpec, AnalyticProblemNeedsNoScenarios) {
+  const OptimizeSpec spec = load_optimize_spec(write_config("zdt1.yaml", kZdt1));
+  EXPECT_EQ(spec.problem, OptimizeProblem::zdt1);
+  EXPECT_EQ(spec.free_parameters.size(), 4u);
+  EXPECT_TRUE(spec.scenarios.empty());
+  // Defaults: crossover and mutation 0.3 as in the paper, pagmo's distribution indices.
+  EXPECT_DOUBLE_EQ(spec.settings.mutation_probability, 0.3);
+  EXPECT_DOUBLE_EQ(spec.settings.crossover_distribution_index, 10.0);
+  EXPECT_DOUBLE_EQ(spec.settings.mutation_distribution_index, 50.0);
+}
+
+TEST(LoadOptimizeSpec, PopulationPagmoRefusesIsExplainedAtTheValue) {
+  const fs::path file = write_config("pop10.yaml", kZdt1);
+  EXPECT_EQ(error_of(file, {"population=10"}),
+            file.string() +
+                ":4:13: error: population must be a multiple of 4 and at least 8 (NSGA-II "
+                "selects parents in tournaments over groups of 4), got 10: use 8 or 12 (from "
+                "--set population=10)");
+  const fs::path six = write_config("pop6.yaml", "problem: zdt1\npopulation: 6\n");
+  EXPECT_NE(error_of(six).find("pop6.yaml:2:13: error: population must be a multiple of 4"),
+            std::string::npos);
+}
+
+TEST(LoadOptimizeSpec, ConfigErrorsCarryFileLineColumn) {
+  const fs::path typo = write_config("typo.yaml", kZdt1 + "generatoins: 4\n");
+  EXPECT_NE(error_of(typo).find("typo.yaml:7:1: error: unknown key 'generatoins' (did you mean "
+                                "'generations'?)"),
+            std::string::npos);
+  const fs::path aggregate =
+      write_config("aggregate.yaml", "problem: zdt1\npopulation: 8\naggregate: mean\n");
+  EXPECT_NE(error_of(aggregate).find("aggregate.yaml:3:12: error:"), std::string::npos);
+  const fs::path probability =
+      write_config("cr.yaml", "problem: zdt1\npopulation: 8\ncrossover: {probability: 1}\n");
+  EXPECT_NE(error_of(probability).find("cr.yaml:3:26: error: expected"), std::string::npos);
+  const fs::path missing = write_config(
+      "missing.yaml", "population: 8\nscenarios: [nowhere.yaml]\nparameters: x.yaml\n");
+  EXPECT_NE(error_of(missing).find("missing.yaml:2:13: error: file not found:"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace felis::scenarios
