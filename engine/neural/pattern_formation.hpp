@@ -6,11 +6,12 @@
 // step(dt, ...) may be called with any dt, the cycles are accumulated internally and Y is held
 // between cycles. Each cycle uses the latest rg_output given.
 //
-// Burst and normalisation (our reading of eq 2, see docs/model.md (Rhythm generator and pattern formation)): the leg is "in its
-// flexor burst" while rg_output > burst_threshold. At each burst onset pf is reset to 0; every
-// spike adds pf_full_scale / N_prev (N_prev = spikes of that neuron in the previous burst) or a
-// fixed increment. With pf_full_scale = 2, pf crosses mu ~ 1 mid-burst and PF >= 0.5 for a
-// fraction of about w of the burst (by spike count). Outside the burst Y = 0 (gate_outside_burst).
+// Burst and normalisation (our reading of eq 2, see docs/model.md (Rhythm generator and pattern
+// formation)): the leg is "in its flexor burst" while rg_output > burst_threshold. At each burst
+// onset pf is reset to 0; every spike adds pf_full_scale / N_prev (N_prev = spikes of that neuron
+// in the previous burst) or a fixed increment. With pf_full_scale = 2, pf crosses mu ~ 1 mid-burst
+// and PF >= 0.5 for a fraction of about w of the burst (by spike count). Outside the burst Y = 0
+// (gate_outside_burst).
 #pragma once
 
 #include <array>

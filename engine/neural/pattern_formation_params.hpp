@@ -1,6 +1,7 @@
 // Parameters of the pattern-formation (PF) layer, paper eqs 1-7: two spiking PF neurons per leg
 // (PF_1, PF_2), driven by the leg's rhythm-generator output. Where the paper is ambiguous the
-// reading is a field here; docs/model.md (Rhythm generator and pattern formation) gives each reading and why.
+// reading is a field here; docs/model.md (Rhythm generator and pattern formation) gives each
+// reading and why.
 #pragma once
 
 #include <array>
