@@ -49,8 +49,9 @@ PlotFiles write_and_run_gnuplot(const std::string& png_path, const std::string& 
 
   std::string text;
   text += "# " + title + "\n";
+  // No absolute path in the script: committed figures must not depend on where they were made.
   text += "# Written by felis (render/plots.cpp). Restyle freely, then rerun from this folder:\n";
-  text += "#   cd " + directory.string() + " && gnuplot " + script.filename().string() + "\n";
+  text += "#   gnuplot " + script.filename().string() + "\n";
   text += "if (!exists(\"out\")) out = " + gnuplot_quote(png.filename().string()) + "\n";
   text += "set terminal pngcairo size " + std::to_string(width) + "," + std::to_string(height) +
           " font " + gnuplot_quote(style.font) + " noenhanced butt linewidth " +

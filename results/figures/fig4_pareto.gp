@@ -1,6 +1,6 @@
 # Pareto fronts by generation (cf. paper Fig. 4)
 # Written by felis (render/plots.cpp). Restyle freely, then rerun from this folder:
-#   cd /work/main/results/figures && gnuplot fig4_pareto.gp
+#   gnuplot fig4_pareto.gp
 if (!exists("out")) out = 'fig4_pareto.png'
 set terminal pngcairo size 1200,800 font 'Sans,12' noenhanced butt linewidth 1.500000
 set output out

@@ -1,6 +1,6 @@
 # Pattern-formation signals per leg (cf. paper Fig. 5)
 # Written by felis (render/plots.cpp). Restyle freely, then rerun from this folder:
-#   cd /work/main/results/figures && gnuplot fig5_pf_input.gp
+#   gnuplot fig5_pf_input.gp
 if (!exists("out")) out = 'fig5_pf_input.png'
 set terminal pngcairo size 1800,800 font 'Sans,12' noenhanced butt linewidth 1.500000
 set output out

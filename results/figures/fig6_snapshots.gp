@@ -1,6 +1,6 @@
 # Snapshots of each gait (cf. paper Fig. 6)
 # Written by felis (render/plots.cpp). Restyle freely, then rerun from this folder:
-#   cd /work/main/results/figures && gnuplot fig6_snapshots.gp
+#   gnuplot fig6_snapshots.gp
 if (!exists("out")) out = 'fig6_snapshots.png'
 set terminal pngcairo size 2596,924 font 'Sans,12' noenhanced butt linewidth 1.500000
 set output out

@@ -1,6 +1,6 @@
 # Torso acceleration and speed (cf. paper Fig. 7)
 # Written by felis (render/plots.cpp). Restyle freely, then rerun from this folder:
-#   cd /work/main/results/figures && gnuplot fig7_torso.gp
+#   gnuplot fig7_torso.gp
 if (!exists("out")) out = 'fig7_torso.png'
 set terminal pngcairo size 1800,800 font 'Sans,12' noenhanced butt linewidth 1.500000
 set output out

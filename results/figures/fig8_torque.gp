@@ -1,6 +1,6 @@
 # Muscle torque per joint (cf. paper Fig. 8)
 # Written by felis (render/plots.cpp). Restyle freely, then rerun from this folder:
-#   cd /work/main/results/figures && gnuplot fig8_torque.gp
+#   gnuplot fig8_torque.gp
 if (!exists("out")) out = 'fig8_torque.png'
 set terminal pngcairo size 1800,880 font 'Sans,12' noenhanced butt linewidth 1.500000
 set output out
