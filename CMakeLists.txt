@@ -33,6 +33,7 @@ if(FELIS_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
+add_subdirectory(engine/common)
 add_subdirectory(engine/muscle)
 add_subdirectory(engine/neural)
 add_subdirectory(engine/reflex)

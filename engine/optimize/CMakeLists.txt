@@ -23,7 +23,7 @@ felis_library(felis_optimize
   SOURCES objective.cpp analytic_objectives.cpp aggregate_objective.cpp parallel_evaluator.cpp
           evaluation_journal.cpp pareto_front.cpp output_files.cpp nsga2_runner.cpp
           ${felis_mpi_sources}
-  DEPS Threads::Threads)
+  DEPS felis_common Threads::Threads)
 target_link_libraries(felis_optimize PRIVATE Pagmo::pagmo)
 if(MPI_CXX_FOUND)
   target_link_libraries(felis_optimize PRIVATE MPI::MPI_CXX)

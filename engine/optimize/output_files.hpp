@@ -7,13 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "engine/common/atomic_file.hpp"
+
 namespace felis::optimize {
 
-/// Writes `content` to `file` atomically: a temporary file in the same folder is written, flushed
-/// to disk (fsync) and renamed over `file`, so a reader (or a run killed at any moment) sees either
-/// the old file or the new one, never a part. Creates missing parent folders. Throws
-/// std::runtime_error on failure.
-void write_file_atomically(const std::filesystem::path& file, const std::string& content);
+// Atomic text output (engine/common/atomic_file.hpp).
+using felis::write_file_atomically;
 
 /// "gen_0003.csv" for generation 3 (generation 0 is the initial population).
 std::string generation_file_name(unsigned generation);

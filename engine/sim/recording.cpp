@@ -1,7 +1,6 @@
 #include "engine/sim/recording.hpp"
 
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
 
 namespace felis::sim {
@@ -45,19 +44,6 @@ void Recording::write_csv(const std::filesystem::path& path) const {
     text += '\n';
   }
   write_file_atomically(path, text);
-}
-
-void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("write failed: " + tmp.string());
-  }
-  std::filesystem::rename(tmp, path);
 }
 
 }  // namespace felis::sim

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/common/atomic_file.hpp"
+
 namespace felis::sim {
 
 class Recording {
@@ -26,7 +28,7 @@ class Recording {
   std::vector<double> data_;
 };
 
-// Write `text` to `path` atomically (temporary file in the same folder, then rename).
-void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+// Atomic text output (engine/common/atomic_file.hpp).
+using felis::write_file_atomically;
 
 }  // namespace felis::sim
