@@ -65,6 +65,39 @@ void read_controller(MapReader c, ScenarioSpec& spec) {
   }
 }
 
+// How eqs 28-33 are read and weighted (docs/model.md, "Fitness"); defaults as FitnessOptions.
+void read_fitness(MapReader f, sim::EpisodeSpec& ep) {
+  sim::FitnessOptions& o = ep.fitness;
+  const std::string rule =
+      f.choice("distance_rule", "error_above_threshold",
+               {"error_above_threshold", "travelled_below_threshold", "printed"});
+  o.distance_rule = rule == "printed" ? sim::DistancePenaltyRule::printed
+                    : rule == "travelled_below_threshold"
+                        ? sim::DistancePenaltyRule::travelled_below_threshold
+                        : sim::DistancePenaltyRule::error_above_threshold;
+  const std::string osc =
+      f.choice("oscillation", "abs_sum", {"abs_sum", "square_sum", "signed_sum"});
+  o.oscillation = osc == "square_sum"   ? sim::OscillationMeasure::square_sum
+                  : osc == "signed_sum" ? sim::OscillationMeasure::signed_sum
+                                        : sim::OscillationMeasure::abs_sum;
+  o.stimulation =
+      f.choice("stimulation", "sample_sum", {"sample_sum", "time_integral"}) == "time_integral"
+          ? sim::StimulationMeasure::time_integral
+          : sim::StimulationMeasure::sample_sum;
+  o.fall_factor = f.choice("fall_factor", "printed", {"printed", "time_lost"}) == "time_lost"
+                      ? sim::FallFactor::time_lost
+                      : sim::FallFactor::printed;
+  o.distance_threshold =
+      f.number_in("distance_threshold", o.distance_threshold, Range::at_least(0));
+  o.distance_penalty_gain =
+      f.number_in("distance_penalty_gain", o.distance_penalty_gain, Range::at_least(0));
+  o.oscillation_penalty =
+      f.number_in("oscillation_penalty", o.oscillation_penalty, Range::at_least(0));
+  o.fall_gain = f.number_in("fall_gain", o.fall_gain, Range::at_least(0));
+  o.scale_desired_distance = f.boolean("scale_desired_distance", o.scale_desired_distance);
+  ep.desired_distance = f.number_in("desired_distance", ep.desired_distance, Range::at_least(0));
+}
+
 void read_output(MapReader o, OutputSpec& out) {
   out.timeseries = o.boolean("timeseries", out.timeseries);
   out.summary = o.boolean("summary", out.summary);
@@ -121,6 +154,7 @@ ScenarioSpec load_scenario(const std::filesystem::path& file,
   ep.world.drop_height = start.number_in("drop_height", 0.0, Range::closed(0.0, 1.0));
 
   read_controller(root.map("controller"), spec);
+  read_fitness(root.optional_map("fitness"), ep);
   read_output(root.optional_map("output"), spec.output);
   root.finish();
   return spec;

@@ -125,6 +125,15 @@ TEST_F(ScenarioFiles, SetOverridesAScalar) {
   EXPECT_DOUBLE_EQ(s.episode.world.friction, 0.6);
 }
 
+TEST_F(ScenarioFiles, FitnessOptionsAreRead) {
+  const ScenarioSpec s = load_scenario(write(
+      "fit.yaml", scenario("duration: 2\nfitness: {fall_gain: 2000, distance_rule: printed}")));
+  EXPECT_DOUBLE_EQ(s.episode.fitness.fall_gain, 2000.0);
+  EXPECT_EQ(s.episode.fitness.distance_rule, sim::DistancePenaltyRule::printed);
+  // Not given: the paper's values.
+  EXPECT_DOUBLE_EQ(s.episode.fitness.distance_penalty_gain, 2.0e4);
+}
+
 TEST_F(ScenarioFiles, SetOfAMisspeltKeyIsRejected) {
   const fs::path f = write("settypo.yaml", scenario("duration: 2"));
   EXPECT_THROW(load_scenario(f, {"duraton=7"}), config::ConfigError);
