@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "engine/reflex/stance_detector.hpp"
+
 namespace felis::sim {
 namespace {
 
@@ -56,8 +58,18 @@ EpisodeResult run_episode(const EpisodeSpec& spec, Controller& controller,
 
   const long steps = std::lround(spec.duration / dt);
   const int record_every = std::max(1, spec.record_every);
+  // Stance from each foot's own load with hysteresis (the reflex layer's detector), unless the
+  // controller decides stance itself.
+  std::array<reflex::StanceDetector, 4> detectors{
+      reflex::StanceDetector(spec.stance.on * weight, spec.stance.off * weight),
+      reflex::StanceDetector(spec.stance.on * weight, spec.stance.off * weight),
+      reflex::StanceDetector(spec.stance.on * weight, spec.stance.off * weight),
+      reflex::StanceDetector(spec.stance.on * weight, spec.stance.off * weight)};
   std::array<bool, 4> stance{};
-  for (int leg = 0; leg < 4; ++leg) stance[leg] = cat.sensors().foot_force[leg] > 0.0;
+  for (int leg = 0; leg < 4; ++leg) {
+    stance[leg] = cat.sensors().foot_force[leg] > 0.0;
+    detectors[leg].reset(stance[leg]);
+  }
   JointTorques torques{};
   std::vector<double> row(columns.size()), channels, stimulations;
   FitnessAccumulator fitness(spec.fitness);
@@ -125,10 +137,7 @@ EpisodeResult run_episode(const EpisodeSpec& spec, Controller& controller,
     if (const std::array<bool, 4>* own = controller.stance_flags()) {
       stance = *own;
     } else {
-      for (int leg = 0; leg < 4; ++leg) {
-        const double f = s.foot_force[leg] / weight;
-        stance[leg] = stance[leg] ? f > spec.stance.off : f > spec.stance.on;
-      }
+      for (int leg = 0; leg < 4; ++leg) stance[leg] = detectors[leg].update(s.foot_force[leg]);
     }
     if (observer) observer(cat);
     if (!sum.fell) {
