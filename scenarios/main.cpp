@@ -94,9 +94,7 @@ int main(int argc, char** argv) {
     if (*run && scenarios::is_muscle_bench(scenario_file)) {
       const scenarios::MuscleBenchSpec bench_spec =
           scenarios::load_muscle_bench(scenario_file, overrides);
-      const std::filesystem::path dir =
-          out_dir.empty() ? std::filesystem::path("results/runs") / bench_spec.name
-                          : std::filesystem::path(out_dir);
+      const std::filesystem::path dir = scenarios::run_output_dir(out_dir, bench_spec.name);
       const muscle::BenchSample last = scenarios::run_muscle_bench_scenario(bench_spec, dir);
       std::cout << "felis run: " << bench_spec.name << ": muscle bench, final force " << last.force
                 << " N -> " << dir.string() << "\n";
@@ -105,8 +103,7 @@ int main(int argc, char** argv) {
     if (*run) {
       const scenarios::ScenarioSpec spec = scenarios::load_scenario(scenario_file, overrides);
       scenarios::RunOptions options;
-      options.out_dir = out_dir.empty() ? std::filesystem::path("results/runs") / spec.name
-                                        : std::filesystem::path(out_dir);
+      options.out_dir = scenarios::run_output_dir(out_dir, spec.name);
       options.render = !no_render;
       const sim::EpisodeResult result = scenarios::run_scenario(spec, options);
       std::cout << "felis run: " << spec.name << ": " << result.summary.steps << " steps, "

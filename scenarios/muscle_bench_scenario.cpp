@@ -7,6 +7,7 @@
 #include "scenarios/config/document.hpp"
 #include "scenarios/config/overrides.hpp"
 #include "scenarios/muscle_loader.hpp"
+#include "scenarios/scenario_loader.hpp"
 
 namespace felis::scenarios {
 namespace {
@@ -36,9 +37,7 @@ MuscleBenchSpec load_muscle_bench(const std::filesystem::path& file,
   MuscleBenchSpec spec;
   spec.file = file;
   root.choice("kind", {"muscle"});
-  spec.name = root.string("name");
-  if (spec.name.empty() || spec.name.find('/') != std::string::npos)
-    root.fail("name", "expected a non-empty name without '/' (it names the output folder)");
+  spec.name = read_scenario_name(root);
   spec.duration = root.number_in("duration", 1.0, Range::above(0.0));
   spec.timestep = root.number_in("timestep", 0.0005, Range{0.0, 0.01, false, true});
   spec.record_every = root.integer_in("record_every", 1, Range::at_least(1));

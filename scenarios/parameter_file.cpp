@@ -18,6 +18,14 @@ std::string num(double v) {
   return buffer;
 }
 
+// "unknown parameter 'G_BFA_LL' (did you mean 'G_BFA_L'?)" at that key.
+[[noreturn]] void fail_unknown(const MapReader& map, const std::string& what,
+                               const std::string& name, const std::vector<std::string>& known) {
+  const auto suggestion = config::closest_name(name, known);
+  map.fail(name, "unknown " + what + " '" + name + "'" +
+                     (suggestion ? " (did you mean '" + *suggestion + "'?)" : ""));
+}
+
 }  // namespace
 
 std::vector<ParameterEntry> ParameterFile::free_parameters() const {
@@ -42,11 +50,7 @@ ParameterFile load_parameter_file(const std::filesystem::path& file) {
   MapReader parameters = root.map("parameters");
   for (const std::string& name : parameters.keys()) {
     auto it = by_name.find(name);
-    if (it == by_name.end()) {
-      const auto suggestion = config::closest_name(name, known);
-      parameters.fail(name, "unknown parameter '" + name + "'" +
-                                (suggestion ? " (did you mean '" + *suggestion + "'?)" : ""));
-    }
+    if (it == by_name.end()) fail_unknown(parameters, "parameter", name, known);
     MapReader entry = parameters.map(name);
     ParameterEntry e;
     e.name = name;
@@ -73,11 +77,7 @@ ParameterFile load_parameter_file(const std::filesystem::path& file) {
     const reflex::NamedOption* option = nullptr;
     for (const auto& o : option_table)
       if (o.name == name) option = &o;
-    if (option == nullptr) {
-      const auto suggestion = config::closest_name(name, option_names);
-      options.fail(name, "unknown option '" + name + "'" +
-                             (suggestion ? " (did you mean '" + *suggestion + "'?)" : ""));
-    }
+    if (option == nullptr) fail_unknown(options, "option", name, option_names);
     const std::string choice = options.string(name);
     if (!option->set(choice)) {
       std::string list;

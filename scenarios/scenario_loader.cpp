@@ -116,6 +116,17 @@ void read_output(MapReader o, OutputSpec& out) {
 
 }  // namespace
 
+std::string read_scenario_name(MapReader& root) {
+  const std::string name = root.string("name");
+  if (name.empty() || name.find('/') != std::string::npos)
+    root.fail("name", "expected a non-empty name without '/' (it names the output folder)");
+  return name;
+}
+
+std::filesystem::path run_output_dir(const std::string& out, const std::string& name) {
+  return out.empty() ? std::filesystem::path("results/runs") / name : std::filesystem::path(out);
+}
+
 ScenarioSpec load_scenario(const std::filesystem::path& file,
                            const std::vector<std::string>& overrides) {
   config::Document doc = config::Document::load(file);
@@ -124,9 +135,7 @@ ScenarioSpec load_scenario(const std::filesystem::path& file,
   ScenarioSpec spec;
   spec.file = file;
   root.choice("kind", "cat", {"cat"});
-  spec.name = root.string("name");
-  if (spec.name.empty() || spec.name.find('/') != std::string::npos)
-    root.fail("name", "expected a non-empty name without '/' (it names the output folder)");
+  spec.name = read_scenario_name(root);
   spec.model_file = root.path("model");
   spec.episode.model = load_model(spec.model_file);
   spec.muscles = load_muscles(spec.model_file);
