@@ -98,6 +98,19 @@ parameters:
   S0_WF: {value: 0.05}    # our baseline
   S0_WE: {value: 0.05}    # our baseline
 
+  # --- Support feedback (ours, not in the paper; 0 = the laws as printed; docs/model.md) ---
+  G_VA_Fplus: {value: 0.0}      # VA own-force feedback in stance, + G F_VA/F_max (III-B-1 text: "F+")
+  G_EE_Fplus: {value: 0.0}      # EE own-force feedback in stance, + G F_EE/F_max
+  G_stance_L: {value: 0.0}      # stance stretch reflex of the knee/elbow/wrist muscles, + G (l_CE/l_opt - 1)
+  G_stance_V: {value: 0.0}      # s; their velocity reflex, + G v_CE/l_opt
+  G_stance_Lp: {value: 0.0}     # the same stretch reflex for the hip and shoulder muscles
+  G_stance_Vp: {value: 0.0}     # s; and their velocity reflex
+  G_swing_L: {value: 0.0}       # swing laws: stretch reflex of every muscle, + G (l_CE/l_opt - 1)
+  G_swing_V: {value: 0.0}       # s; swing laws: velocity reflex, + G v_CE/l_opt
+  G_tilt_roll: {value: 0.0}     # 1/rad; vestibular reflex: VA/EE + G x roll that lowers the leg's side
+  G_tilt_pitch: {value: 0.0}    # 1/rad; VA/EE + G x pitch that lowers the leg's girdle
+  swing_onset_rg: {value: 0.0}  # RG output that starts a swing with options.swing_onset: cpg
+
   # --- Sensing (not in the paper) ---
   stance_F_on: {value: 0.05}    # stance when the foot force exceeds 5 % of body weight
   stance_F_off: {value: 0.02}   # swing when it drops below 2 % of body weight (hysteresis)
@@ -122,3 +135,4 @@ options:
   pf_wrist: Y2                           # forelimb Y_WF = Y_WE = PF_2 (Y2 | Y1)
   shared_table_rows: tied                # one parameter per two-symbol Table I row (tied | independent)
   stance_threshold_unit: body_weight     # unit of stance_F_on / stance_F_off (body_weight | newton)
+  swing_onset: load                      # what ends stance: the foot unloading, as printed, or also the RG flexor burst (load | cpg)

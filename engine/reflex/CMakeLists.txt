@@ -6,6 +6,7 @@ felis_library(felis_reflex
     controller_params.cpp
     sensor_signals.cpp
     stance_detector.cpp
+    swing_gate.cpp
     delay_line.cpp
     hindlimb_reflex.cpp
     forelimb_reflex.cpp
@@ -18,9 +19,11 @@ felis_test(felis_reflex_test
     controller_params_test.cpp
     sensor_signals_test.cpp
     stance_detector_test.cpp
+    swing_gate_test.cpp
     delay_line_test.cpp
     hindlimb_reflex_test.cpp
     forelimb_reflex_test.cpp
     reflex_controller_test.cpp
+    support_feedback_test.cpp
   DEPS felis_reflex
 )

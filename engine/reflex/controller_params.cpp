@@ -67,6 +67,17 @@ std::vector<NamedParameter> controller_parameter_table(ControllerParams& params)
       FELIS_PARAM(S0_EE, "S_0,EE: baseline stimulation (ee_symbols = own) [-]"),
       FELIS_PARAM(S0_WF, "S_0,WF: baseline stimulation [-]"),
       FELIS_PARAM(S0_WE, "S_0,WE: baseline stimulation [-]"),
+      FELIS_PARAM(G_VA_Fplus, "VA own-force feedback in stance, + G F_VA/F_max (ours) [-]"),
+      FELIS_PARAM(G_EE_Fplus, "EE own-force feedback in stance, + G F_EE/F_max (ours) [-]"),
+      FELIS_PARAM(G_stance_L, "stance stretch reflex + G (l_CE/l_opt - 1), distal (ours) [-]"),
+      FELIS_PARAM(G_stance_V, "stance velocity reflex + G v_CE/l_opt, distal (ours) [s]"),
+      FELIS_PARAM(G_stance_Lp, "stance stretch reflex, hip and shoulder muscles (ours) [-]"),
+      FELIS_PARAM(G_stance_Vp, "stance velocity reflex, hip and shoulder muscles (ours) [s]"),
+      FELIS_PARAM(G_swing_L, "swing stretch reflex + G (l_CE/l_opt - 1), every muscle (ours) [-]"),
+      FELIS_PARAM(G_swing_V, "swing velocity reflex + G v_CE/l_opt, every muscle (ours) [s]"),
+      FELIS_PARAM(G_tilt_roll, "vestibular reflex on VA/EE per rad of side drop (ours) [1/rad]"),
+      FELIS_PARAM(G_tilt_pitch, "vestibular reflex on VA/EE per rad of girdle drop (ours) [1/rad]"),
+      FELIS_PARAM(swing_onset_rg, "RG output that starts swing, swing_onset = cpg (ours) [-]"),
       FELIS_PARAM(stance_F_on, "stance detector: on threshold [body weight or N]"),
       FELIS_PARAM(stance_F_off, "stance detector: off threshold (< on) [body weight or N]"),
       FELIS_PARAM(force_delay, "neural delay of force afferents [s]"),
@@ -163,6 +174,9 @@ std::vector<NamedOption> controller_option_table(ControllerParams& params) {
       make_option("stance_threshold_unit", &o.stance_threshold_unit,
                   {{"body_weight", ThresholdUnit::body_weight}, {"newton", ThresholdUnit::newton}},
                   "unit of stance_F_on / stance_F_off"),
+      make_option("swing_onset", &o.swing_onset,
+                  {{"load", SwingOnset::load}, {"cpg", SwingOnset::cpg}},
+                  "what ends stance: the foot unloading (printed) or also the RG flexor burst"),
   };
 }
 

@@ -78,6 +78,13 @@ enum class SharedTableRows {
 };
 // Unit of the stance detector thresholds stance_F_on / stance_F_off.
 enum class ThresholdUnit { newton, body_weight };
+// What ends a leg's stance (switches it to the swing laws).
+enum class SwingOnset {
+  load,  // only the foot unloading (force below stance_F_off), as the laws are printed
+  cpg,   // also the leg's rhythm generator entering its flexor burst (rg output > swing_onset_rg),
+         // the text of III-B: "the swing transition is initiated in the late stance phase ...
+         // triggered by a signal from CPG"
+};
 
 struct InterpretationOptions {
   StretchForceCombination stretch_force_combination = StretchForceCombination::product;
@@ -97,6 +104,7 @@ struct InterpretationOptions {
   PfSource pf_wrist = PfSource::Y2;     // forelimb Y_WF = Y_WE (eqs 26-27)
   SharedTableRows shared_table_rows = SharedTableRows::tied;
   ThresholdUnit stance_threshold_unit = ThresholdUnit::body_weight;
+  SwingOnset swing_onset = SwingOnset::load;
 };
 
 // All doubles come first and `options` last: the parameter-table test relies on that layout.
@@ -167,6 +175,33 @@ struct ControllerParams {
   double S0_EE = 0.05;   // [-] elbow extensor (triceps), used with ee_symbols: own
   double S0_WF = 0.05;   // [-] wrist flexor
   double S0_WE = 0.05;   // [-] wrist extensor
+
+  // --- Support feedback added to the stance laws (ours, not printed; 0 = as printed) ---
+  // The printed stance laws give the knee (VA, eq 11) and elbow (EE, eq 18) no feedback from their
+  // own muscle, and no stance muscle any velocity feedback; without them no parameter set holds the
+  // cat up (docs/walking-study.md). III-B-1 says VA "is stimulated with its own muscle activity
+  // using F+" (Geyer's positive force feedback), which these gains make explicit.
+  double G_VA_Fplus = 0.0;  // [1/F_max] VA own-force feedback in stance: + G F_VA / F_max,VA
+  double G_EE_Fplus = 0.0;  // [1/F_max] EE own-force feedback in stance: + G F_EE / F_max,EE
+  // Postural stretch reflex of a stance leg: + G_L (l_CE / l_opt - 1) + G_V v_CE / l_opt, with
+  // one pair of gains for the knee, elbow and wrist muscles (VA, BFP; EF, EE, WF, WE) and one for
+  // the hip and shoulder muscles (IP, BFA; SF, SE), which must let the leg sweep back.
+  double G_stance_L = 0.0;   // [-] distal muscles, per unit of l_CE / l_opt - 1
+  double G_stance_V = 0.0;   // [s] distal muscles, per l_opt/s (lengthening > 0)
+  double G_stance_Lp = 0.0;  // [-] hip and shoulder muscles
+  double G_stance_Vp = 0.0;  // [s] hip and shoulder muscles
+  // The same postural reflex in the swing laws (every muscle): keeps the swing leg near the
+  // reference posture except where the PF signals drive it away.
+  double G_swing_L = 0.0;  // [-] per unit of l_CE / l_opt - 1
+  double G_swing_V = 0.0;  // [s] per l_opt/s
+  // Vestibular support reflex (ours): the knee and elbow extensors (VA, EE) of a stance leg get
+  // + G_tilt_roll x (how far the torso's roll lowers this leg's side) + G_tilt_pitch x (how far the
+  // pitch lowers this leg's girdle). Sagittal-hinge legs cannot step sideways, so roll can only be
+  // corrected by leg length.
+  double G_tilt_roll = 0.0;   // [1/rad]
+  double G_tilt_pitch = 0.0;  // [1/rad]
+  // RG output above which a loaded leg starts its swing, with options.swing_onset = cpg [-].
+  double swing_onset_rg = 0.0;
 
   // --- Sensing (ours) ---
   double stance_F_on = 0.05;   // stance starts when the foot force rises above this

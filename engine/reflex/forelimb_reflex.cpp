@@ -47,6 +47,14 @@ std::array<double, 6> forelimb_stance_stimulation(const ForelimbInputs& in,
   s[fore::WE] = p.S0_WE + p.G_WF_F * in.F_A;
   // Eq 21: S_WF = S_0,WF + C_WF
   s[fore::WF] = p.S0_WF + p.C_WF;
+  // Support feedback (ours, 0 = printed): EE's own F+, vestibular and postural reflexes.
+  s[fore::EE] += p.G_EE_Fplus * in.own_force[fore::EE] + p.G_tilt_roll * in.side_drop +
+                 p.G_tilt_pitch * in.girdle_drop;
+  for (int m = 0; m < 6; ++m) {
+    const bool proximal = m == fore::SF || m == fore::SE;
+    s[m] += stance_posture_feedback(in.fibre_length[m], in.optimal_length[m], in.fibre_velocity[m],
+                                    proximal, p);
+  }
   return clip_stimulations(s);
 }
 
@@ -73,6 +81,10 @@ std::array<double, 6> forelimb_swing_stimulation(const ForelimbInputs& in,
   s[fore::WE] = p.S0_WE + p.G_WE_Y * Y_wrist;
   // Eq 27: S_WF = S_0,WF + G_WF^Y (1 - Y_WF)
   s[fore::WF] = p.S0_WF + p.G_WF_Y * (1.0 - Y_wrist);
+  // Postural reflex of the swing leg (ours, 0 = printed).
+  for (int m = 0; m < 6; ++m)
+    s[m] +=
+        swing_posture_feedback(in.fibre_length[m], in.optimal_length[m], in.fibre_velocity[m], p);
   return clip_stimulations(s);
 }
 

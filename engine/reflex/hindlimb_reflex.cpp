@@ -37,6 +37,15 @@ std::array<double, 4> hindlimb_stance_stimulation(const HindlimbInputs& in,
   s[hind::BFP] = p.S0_BFP + p.C_BFP_s - p.G_BFP_F * interlimb;
   // Eq 11: S_VA = S_0,VA + G_VA^F F^A F^B
   s[hind::VA] = p.S0_VA + p.G_VA_F * interlimb;
+  // Support feedback (ours, 0 = printed): VA's own F+ (III-B-1 text), vestibular and postural
+  // reflexes.
+  s[hind::VA] += p.G_VA_Fplus * in.own_force[hind::VA] + p.G_tilt_roll * in.side_drop +
+                 p.G_tilt_pitch * in.girdle_drop;
+  for (int m = 0; m < 4; ++m) {
+    const bool proximal = m == hind::IP || m == hind::BFA;
+    s[m] += stance_posture_feedback(in.fibre_length[m], in.optimal_length[m], in.fibre_velocity[m],
+                                    proximal, p);
+  }
   return clip_stimulations(s);
 }
 
@@ -53,6 +62,10 @@ std::array<double, 4> hindlimb_swing_stimulation(const HindlimbInputs& in,
   s[hind::VA] = p.S0_VA - p.G_VA_Y * Y_IP + p.C_VA;
   // Eq 15: S_BFP = S_0,BFP + G_BFP^y Y_BFP - C_BFP + G_BFP^F F_leg   (G_BFP^F here = G_BFP_FS)
   s[hind::BFP] = p.S0_BFP + p.G_BFP_Y * Y_BFP - p.C_BFP + p.G_BFP_FS * in.F_leg;
+  // Postural reflex of the swing leg (ours, 0 = printed).
+  for (int m = 0; m < 4; ++m)
+    s[m] +=
+        swing_posture_feedback(in.fibre_length[m], in.optimal_length[m], in.fibre_velocity[m], p);
   return clip_stimulations(s);
 }
 

@@ -16,7 +16,11 @@ struct HindlimbInputs {
   double F_C = 0.0;    // contralateral forelimb (no hindlimb law reads it; kept for completeness)
   std::array<double, 4> fibre_length{};    // [m] l_CE of IP, BFA, BFP, VA
   std::array<double, 4> optimal_length{};  // [m] l_opt of IP, BFA, BFP, VA
+  std::array<double, 4> own_force{};       // [F_max] F_m / F_max,m (support feedback)
+  std::array<double, 4> fibre_velocity{};  // [m/s] v_CE, + lengthening (support feedback)
   std::array<double, 2> Y{};               // [0, 1] this leg's PF_1, PF_2 outputs
+  double side_drop = 0.0;    // [rad] torso roll that lowers this leg's side (vestibular reflex)
+  double girdle_drop = 0.0;  // [rad] torso pitch that lowers this leg's girdle
 };
 
 // Eqs 8-11. Uses params as given (call resolve_shared_rows first for tied Table I rows).

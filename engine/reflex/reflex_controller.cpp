@@ -27,11 +27,15 @@ ReflexController::ReflexController(const ControllerParams& params, double body_w
   }
   force_delays_ = make_delays<kNumLegs>(params_.force_delay, control_dt);
   length_delays_ = make_delays<kNumMuscles>(params_.length_delay, control_dt);
+  muscle_force_delays_ = make_delays<kNumMuscles>(params_.force_delay, control_dt);
+  velocity_delays_ = make_delays<kNumMuscles>(params_.length_delay, control_dt);
 }
 
 void ReflexController::reset() {
   for (auto& line : force_delays_) line.reset();
   for (auto& line : length_delays_) line.reset();
+  for (auto& line : muscle_force_delays_) line.reset();
+  for (auto& line : velocity_delays_) line.reset();
 }
 
 std::array<double, kNumMuscles> ReflexController::step(const ReflexInputs& inputs) {
@@ -42,11 +46,21 @@ std::array<double, kNumMuscles> ReflexController::step(const ReflexInputs& input
   }
   std::array<double, kNumMuscles> length{};
   for (int m = 0; m < kNumMuscles; ++m) length[m] = length_delays_[m].push(inputs.fibre_length[m]);
+  // Own-muscle afferents (Ib force as F/F_max, II velocity), for the support feedback.
+  std::array<double, kNumMuscles> own_force{};
+  std::array<double, kNumMuscles> velocity{};
+  for (int m = 0; m < kNumMuscles; ++m) {
+    const double f_max = inputs.max_force[m];
+    own_force[m] = muscle_force_delays_[m].push(f_max > 0.0 ? inputs.muscle_force[m] / f_max : 0.0);
+    velocity[m] = velocity_delays_[m].push(inputs.fibre_velocity[m]);
+  }
 
   std::array<double, kNumMuscles> stimulation{};
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const NeighbourLegs other = neighbour_legs(leg);
     const int first = first_muscle(leg);
+    // Left legs (LF, LH) drop with negative roll, right legs with positive roll.
+    const double side_drop = (leg == kLF || leg == kLH) ? -inputs.torso_roll : inputs.torso_roll;
     if (is_forelimb(leg)) {
       ForelimbInputs in;
       in.F_leg = force[leg];
@@ -56,8 +70,12 @@ std::array<double, kNumMuscles> ReflexController::step(const ReflexInputs& input
       for (int m = 0; m < kForelimbMuscles; ++m) {
         in.fibre_length[m] = length[first + m];
         in.optimal_length[m] = inputs.optimal_length[first + m];
+        in.own_force[m] = own_force[first + m];
+        in.fibre_velocity[m] = velocity[first + m];
       }
       in.Y = inputs.Y[leg];
+      in.side_drop = side_drop;
+      in.girdle_drop = inputs.torso_pitch;
       const auto s = inputs.stance[leg] ? forelimb_stance_stimulation(in, params_)
                                         : forelimb_swing_stimulation(in, params_);
       for (int m = 0; m < kForelimbMuscles; ++m) stimulation[first + m] = s[m];
@@ -70,8 +88,12 @@ std::array<double, kNumMuscles> ReflexController::step(const ReflexInputs& input
       for (int m = 0; m < kHindlimbMuscles; ++m) {
         in.fibre_length[m] = length[first + m];
         in.optimal_length[m] = inputs.optimal_length[first + m];
+        in.own_force[m] = own_force[first + m];
+        in.fibre_velocity[m] = velocity[first + m];
       }
       in.Y = inputs.Y[leg];
+      in.side_drop = side_drop;
+      in.girdle_drop = -inputs.torso_pitch;
       const auto s = inputs.stance[leg] ? hindlimb_stance_stimulation(in, params_)
                                         : hindlimb_swing_stimulation(in, params_);
       for (int m = 0; m < kHindlimbMuscles; ++m) stimulation[first + m] = s[m];

@@ -23,6 +23,12 @@ struct ReflexInputs {
   std::array<double, kNumMuscles> fibre_length{};    // [m] l_CE, flat muscle order
   std::array<double, kNumMuscles> optimal_length{};  // [m] l_opt, flat muscle order
   std::array<std::array<double, 2>, kNumLegs> Y{};   // [0, 1] PF_1, PF_2 output of each leg
+  // Support feedback (G_VA_Fplus, G_EE_Fplus, G_stance_L/V); unread while those gains are 0.
+  std::array<double, kNumMuscles> muscle_force{};    // [N] MTU force, flat muscle order
+  std::array<double, kNumMuscles> max_force{};       // [N] F_max, flat muscle order (> 0)
+  std::array<double, kNumMuscles> fibre_velocity{};  // [m/s] v_CE, + lengthening
+  double torso_roll = 0.0;   // [rad] about x (forward); + lowers the right side
+  double torso_pitch = 0.0;  // [rad] about y (left); + lowers the nose
 };
 
 class ReflexController {
@@ -46,6 +52,8 @@ class ReflexController {
   double body_weight_;
   std::array<DelayLine, kNumLegs> force_delays_;
   std::array<DelayLine, kNumMuscles> length_delays_;
+  std::array<DelayLine, kNumMuscles> muscle_force_delays_;
+  std::array<DelayLine, kNumMuscles> velocity_delays_;
 };
 
 }  // namespace felis::reflex

@@ -39,4 +39,20 @@ double clip_stimulation(double stimulation) {
   return std::clamp(stimulation, kMinStimulation, kMaxStimulation);
 }
 
+double stance_posture_feedback(double fibre_length, double optimal_length, double fibre_velocity,
+                               bool proximal, const ControllerParams& p) {
+  const double gain_length = proximal ? p.G_stance_Lp : p.G_stance_L;
+  const double gain_velocity = proximal ? p.G_stance_Vp : p.G_stance_V;
+  if (gain_length == 0.0 && gain_velocity == 0.0) return 0.0;
+  return gain_length * (fibre_length / optimal_length - 1.0) +
+         gain_velocity * fibre_velocity / optimal_length;
+}
+
+double swing_posture_feedback(double fibre_length, double optimal_length, double fibre_velocity,
+                              const ControllerParams& p) {
+  if (p.G_swing_L == 0.0 && p.G_swing_V == 0.0) return 0.0;
+  return p.G_swing_L * (fibre_length / optimal_length - 1.0) +
+         p.G_swing_V * fibre_velocity / optimal_length;
+}
+
 }  // namespace felis::reflex

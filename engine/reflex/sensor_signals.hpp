@@ -35,6 +35,16 @@ inline double combine_interlimb_forces(double F_A, double F_B, InterlimbForceCom
   return rule == InterlimbForceCombination::product ? F_A * F_B : F_A + F_B;
 }
 
+// Postural stretch and velocity reflex added to the stance laws (ours, docs/model.md
+// "Support feedback"): G_L (l_CE / l_opt - 1) + G_V v_CE / l_opt with the distal gains
+// (G_stance_L, G_stance_V) or, for hip and shoulder muscles, the proximal ones (G_stance_Lp,
+// G_stance_Vp). 0 when the gains are 0 (as printed).
+double stance_posture_feedback(double fibre_length, double optimal_length, double fibre_velocity,
+                               bool proximal, const ControllerParams& params);
+// The swing laws' postural reflex: G_swing_L (l_CE / l_opt - 1) + G_swing_V v_CE / l_opt.
+double swing_posture_feedback(double fibre_length, double optimal_length, double fibre_velocity,
+                              const ControllerParams& params);
+
 // Clips a stimulation to the muscle's valid range [kMinStimulation, kMaxStimulation];
 // NaN becomes kMinStimulation so a bad input can never drive a muscle.
 double clip_stimulation(double stimulation);

@@ -19,9 +19,12 @@ ReflexCpgController::ReflexCpgController(muscle::MuscleSetSpec muscles, const Re
       spec_(spec),
       rhythm_(spec.rhythm),
       pattern_(with_table_timing(spec.pattern, spec.reflex)),
-      stance_(spec.reflex, spec.body_weight) {
-  for (int i = 0; i < muscle::kNumMuscles; ++i)
+      stance_(spec.reflex, spec.body_weight),
+      swing_gates_(spec.reflex) {
+  for (int i = 0; i < muscle::kNumMuscles; ++i) {
     inputs_.optimal_length[i] = this->muscles().spec().muscles[i].params.l_opt;
+    inputs_.max_force[i] = this->muscles().spec().muscles[i].params.f_max;
+  }
 }
 
 void ReflexCpgController::reset_controller(const body::Sensors&) {
@@ -29,6 +32,7 @@ void ReflexCpgController::reset_controller(const body::Sensors&) {
   pattern_.reset();
   reflex_.reset();  // rebuilt, with fresh delay lines, at the first step
   stance_.reset();
+  swing_gates_.reset();
 }
 
 void ReflexCpgController::compute_stimulations(const body::Sensors& sensors, double dt,
@@ -41,9 +45,15 @@ void ReflexCpgController::compute_stimulations(const body::Sensors& sensors, dou
   rhythm_.step(dt, contact);
   pattern_.step(dt, rhythm_.outputs());
 
-  inputs_.stance = stance;
+  inputs_.stance = swing_gates_.update(stance, rhythm_.outputs());
   inputs_.ground_force = sensors.foot_force;
-  for (int i = 0; i < muscle::kNumMuscles; ++i) inputs_.fibre_length[i] = muscles().l_ce(i);
+  inputs_.torso_roll = sensors.torso_roll;
+  inputs_.torso_pitch = sensors.torso_pitch;
+  for (int i = 0; i < muscle::kNumMuscles; ++i) {
+    inputs_.fibre_length[i] = muscles().l_ce(i);
+    inputs_.muscle_force[i] = muscles().force(i);
+    inputs_.fibre_velocity[i] = muscles().v_ce(i);
+  }
   for (int leg = 0; leg < 4; ++leg) inputs_.Y[leg] = {pattern_.Y(leg, 0), pattern_.Y(leg, 1)};
   out = reflex_->step(inputs_);
 }
@@ -66,7 +76,7 @@ void ReflexCpgController::controller_channel_values(std::vector<double>& out) co
     out.push_back(rhythm_.output(leg));
     out.push_back(pattern_.Y(leg, 0));
     out.push_back(pattern_.Y(leg, 1));
-    out.push_back(stance_.stance()[leg] ? 0.0 : 1.0);
+    out.push_back(inputs_.stance[leg] ? 0.0 : 1.0);
   }
 }
 

@@ -10,6 +10,7 @@
 #include "engine/neural/rhythm_generator.hpp"
 #include "engine/reflex/reflex_controller.hpp"
 #include "engine/reflex/stance_detector.hpp"
+#include "engine/reflex/swing_gate.hpp"
 #include "engine/sim/muscle_driven_controller.hpp"
 
 namespace felis::sim {
@@ -38,6 +39,7 @@ class ReflexCpgController final : public MuscleDrivenController {
   neural::PatternFormation pattern_;
   std::unique_ptr<reflex::ReflexController> reflex_;  // built at the first step (needs dt)
   reflex::LegStanceDetectors stance_;
+  reflex::LegSwingGates swing_gates_;
   reflex::ReflexInputs inputs_;
 };
 

@@ -1,0 +1,121 @@
+// The support feedback added to the stance laws (G_VA_Fplus, G_EE_Fplus, G_stance_*, G_tilt_*):
+// each term checked against a hand computation, and 0 gains leave the printed laws untouched.
+#include <gtest/gtest.h>
+
+#include "engine/reflex/forelimb_reflex.hpp"
+#include "engine/reflex/hindlimb_reflex.hpp"
+#include "engine/reflex/muscle_layout.hpp"
+#include "engine/reflex/reflex_controller.hpp"
+
+namespace felis::reflex {
+namespace {
+
+constexpr double kTol = 1e-12;
+
+// All printed terms zero, so only the support feedback is left above S0 = 0.1.
+ControllerParams quiet_params() {
+  ControllerParams p;
+  p.S0_IP = p.S0_BFA = p.S0_BFP = p.S0_VA = 0.1;
+  p.S0_SF = p.S0_SE = p.S0_EF = p.S0_EE = p.S0_WF = p.S0_WE = 0.1;
+  p.G_BFA_F = p.G_IP_F = p.G_BFP_F = p.G_VA_F = p.C_BFP_s = 0.0;
+  p.G_SF_F = p.G_SF_FA = p.G_SE_F = p.G_EE_F = p.C_EE = p.G_WF_F = p.C_WF = 0.0;
+  p.options.ee_symbols = EeSymbols::own;
+  return p;
+}
+
+HindlimbInputs hind_inputs() {
+  HindlimbInputs in;
+  in.optimal_length = {0.04, 0.04, 0.05, 0.025};
+  // l_CE / l_opt - 1: IP +0.05, BFA -0.05, BFP 0, VA +0.02
+  in.fibre_length = {0.042, 0.038, 0.05, 0.0255};
+  // v_CE / l_opt: IP 0, BFA 0, BFP 0, VA +0.1 /s
+  in.fibre_velocity = {0.0, 0.0, 0.0, 0.0025};
+  in.own_force = {0.0, 0.0, 0.0, 0.4};
+  return in;
+}
+
+TEST(SupportFeedback, ZeroGainsKeepThePrintedLaws) {
+  const ControllerParams p = quiet_params();
+  const auto s = hindlimb_stance_stimulation(hind_inputs(), p);
+  for (double value : s) EXPECT_NEAR(value, 0.1, kTol);
+}
+
+TEST(SupportFeedback, VastiOwnForceAndPosturalReflex) {
+  ControllerParams p = quiet_params();
+  p.G_VA_Fplus = 0.5;
+  p.G_stance_L = 10.0;  // distal: VA, BFP
+  p.G_stance_V = 2.0;
+  p.G_stance_Lp = 4.0;  // proximal: IP, BFA
+  HindlimbInputs in = hind_inputs();
+  in.side_drop = 0.1;
+  in.girdle_drop = -0.05;
+  p.G_tilt_roll = 1.0;
+  p.G_tilt_pitch = 2.0;
+  const auto s = hindlimb_stance_stimulation(in, p);
+  // VA: 0.1 + 0.5 * 0.4 + 10 * 0.02 + 2 * 0.1 + 1 * 0.1 + 2 * (-0.05) = 0.1 + 0.2 + 0.2 + 0.2 + 0 =
+  // 0.7
+  EXPECT_NEAR(s[hind::VA], 0.7, kTol);
+  // IP: 0.1 + 4 * 0.05 = 0.3; BFA: 0.1 + 4 * (-0.05) = -0.1 -> clipped to 0.01
+  EXPECT_NEAR(s[hind::IP], 0.3, kTol);
+  EXPECT_NEAR(s[hind::BFA], kMinStimulation, kTol);
+  EXPECT_NEAR(s[hind::BFP], 0.1, kTol);
+  // The swing laws do not see the support feedback: eq 14 = S0 - G_VA^y Y + C_VA.
+  const auto swing = hindlimb_swing_stimulation(in, p);
+  EXPECT_NEAR(swing[hind::VA], 0.1 - p.G_VA_Y * 0.0 + p.C_VA, kTol);
+}
+
+TEST(SupportFeedback, TricepsOwnForceAndTilt) {
+  ControllerParams p = quiet_params();
+  p.G_EE_Fplus = 0.25;
+  p.G_tilt_roll = 3.0;
+  ForelimbInputs in;
+  in.optimal_length.fill(0.025);
+  in.fibre_length.fill(0.025);
+  in.own_force[fore::EE] = 0.8;
+  in.side_drop = 0.05;
+  const auto s = forelimb_stance_stimulation(in, p);
+  // EE: 0.1 + 0.25 * 0.8 + 3 * 0.05 = 0.45; every other muscle keeps S0.
+  EXPECT_NEAR(s[fore::EE], 0.45, kTol);
+  for (int m : {fore::SF, fore::SE, fore::EF, fore::WF, fore::WE}) EXPECT_NEAR(s[m], 0.1, kTol);
+}
+
+TEST(SupportFeedback, ControllerRoutesRollToTheLowSide) {
+  ControllerParams p = quiet_params();
+  p.G_tilt_roll = 2.0;
+  p.G_tilt_pitch = 1.0;
+  ReflexInputs in;
+  in.stance = {true, true, true, true};
+  in.fibre_length.fill(0.03);
+  in.optimal_length.fill(0.03);
+  in.max_force.fill(100.0);
+  in.torso_roll = 0.1;    // + lowers the right side
+  in.torso_pitch = 0.05;  // + lowers the nose
+  ReflexController reflex(p, 40.0, 0.001);
+  const auto s = reflex.step(in);
+  // Right legs: + 2 * 0.1; left legs: - 2 * 0.1. Forelimbs + 1 * 0.05, hindlimbs - 1 * 0.05.
+  EXPECT_NEAR(s[flat_muscle_index(kRF, fore::EE)], 0.1 + 0.2 + 0.05, kTol);
+  EXPECT_NEAR(s[flat_muscle_index(kLF, fore::EE)], kMinStimulation, kTol);  // 0.1 - 0.2 + 0.05
+  EXPECT_NEAR(s[flat_muscle_index(kRH, hind::VA)], 0.1 + 0.2 - 0.05, kTol);
+  EXPECT_NEAR(s[flat_muscle_index(kLH, hind::VA)], kMinStimulation, kTol);  // 0.1 - 0.2 - 0.05
+}
+
+TEST(SupportFeedback, OwnForceIsNormalisedByMaxForceAndDelayed) {
+  ControllerParams p = quiet_params();
+  p.G_VA_Fplus = 1.0;
+  p.force_delay = 0.002;  // two samples at 1 ms
+  ReflexInputs in;
+  in.stance = {true, true, true, true};
+  in.fibre_length.fill(0.03);
+  in.optimal_length.fill(0.03);
+  in.max_force.fill(200.0);
+  ReflexController reflex(p, 40.0, 0.001);
+  const int va = flat_muscle_index(kLH, hind::VA);
+  EXPECT_NEAR(reflex.step(in)[va], 0.1, kTol);  // no force yet
+  in.muscle_force[va] = 60.0;                   // 0.3 F_max from now on
+  EXPECT_NEAR(reflex.step(in)[va], 0.1, kTol);  // still the value of 2 samples ago
+  EXPECT_NEAR(reflex.step(in)[va], 0.1, kTol);
+  EXPECT_NEAR(reflex.step(in)[va], 0.1 + 0.3, kTol);
+}
+
+}  // namespace
+}  // namespace felis::reflex

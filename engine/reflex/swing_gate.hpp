@@ -1,0 +1,49 @@
+// Which law (stance or swing) a leg runs, from its foot load and, with swing_onset = cpg, its
+// rhythm generator (options.swing_onset, docs/model.md "Swing onset").
+//   load: swing while the foot is unloaded (the stance detector's flag), as the laws are printed.
+//   cpg:  swing starts when the RG output rises through swing_onset_rg (the flexor burst begins)
+//         and ends at the first sample with the foot loaded once the output is back below it.
+//         A foot that bounces off the ground during the RG's stance phase keeps the stance law.
+// Deterministic, no timing of its own: one update per control sample.
+#pragma once
+
+#include <array>
+
+#include "engine/reflex/controller_params.hpp"
+
+namespace felis::reflex {
+
+class SwingGate {
+ public:
+  explicit SwingGate(const ControllerParams& params);
+
+  // One sample: the leg's foot load flag (stance detector) and RG output (y_f - y_e).
+  // Returns true when the leg runs its stance law.
+  bool update(bool loaded, double rg_output);
+  bool stance_law() const { return !in_swing_; }
+  // Back to the start: stance law, no RG crossing seen yet.
+  void reset();
+
+ private:
+  SwingOnset onset_;
+  double threshold_;
+  bool in_swing_ = false;
+  bool above_ = false;    // RG output above the threshold at the previous sample
+  bool started_ = false;  // a first sample was seen (no crossing is counted at the first)
+};
+
+// One gate per leg (LF, RF, LH, RH).
+class LegSwingGates {
+ public:
+  explicit LegSwingGates(const ControllerParams& params);
+  const std::array<bool, 4>& update(const std::array<bool, 4>& loaded,
+                                    const std::array<double, 4>& rg_output);
+  const std::array<bool, 4>& stance_law() const { return stance_law_; }
+  void reset();
+
+ private:
+  std::array<SwingGate, 4> gates_;
+  std::array<bool, 4> stance_law_{true, true, true, true};
+};
+
+}  // namespace felis::reflex

@@ -1,0 +1,58 @@
+#include "engine/reflex/swing_gate.hpp"
+
+#include <gtest/gtest.h>
+
+namespace felis::reflex {
+namespace {
+
+ControllerParams cpg_params(double threshold) {
+  ControllerParams p;
+  p.options.swing_onset = SwingOnset::cpg;
+  p.swing_onset_rg = threshold;
+  return p;
+}
+
+TEST(SwingGate, LoadOnsetFollowsTheFootAsPrinted) {
+  SwingGate gate{ControllerParams{}};
+  EXPECT_TRUE(gate.update(true, 0.9));     // loaded: stance law whatever the RG says
+  EXPECT_FALSE(gate.update(false, -0.5));  // unloaded: swing law
+  EXPECT_TRUE(gate.update(true, -0.5));
+}
+
+TEST(SwingGate, CpgOnsetLiftsALoadedLegAndTouchDownEndsTheSwing) {
+  SwingGate gate{cpg_params(0.3)};
+  EXPECT_TRUE(gate.update(true, -0.2));   // RG extensor phase, loaded
+  EXPECT_TRUE(gate.update(true, 0.2));    // rising, still below the threshold
+  EXPECT_FALSE(gate.update(true, 0.4));   // crossed 0.3: swing although loaded
+  EXPECT_FALSE(gate.update(false, 0.5));  // in the air
+  EXPECT_FALSE(gate.update(true, 0.35));  // early touch-down, burst still on: swing law kept
+  EXPECT_FALSE(gate.update(false, 0.1));  // burst over, still in the air
+  EXPECT_TRUE(gate.update(true, 0.0));    // touch-down after the burst: stance
+  EXPECT_TRUE(gate.update(false, -0.3));  // bounce during the RG stance phase: stance law kept
+  EXPECT_TRUE(gate.update(true, 0.25));
+  EXPECT_FALSE(gate.update(true, 0.31));  // next burst
+}
+
+TEST(SwingGate, NoOnsetAtTheFirstSampleOrWhileStayingAbove) {
+  SwingGate gate{cpg_params(0.3)};
+  EXPECT_TRUE(gate.update(true, 0.6));  // starts inside a burst: no crossing seen
+  EXPECT_TRUE(gate.update(true, 0.7));
+  gate.reset();
+  EXPECT_TRUE(gate.update(true, 0.0));
+  EXPECT_FALSE(gate.update(true, 0.6));
+}
+
+TEST(LegSwingGates, OneGatePerLeg) {
+  LegSwingGates gates{cpg_params(0.0)};
+  gates.update({true, true, true, true}, {-0.1, -0.1, -0.1, -0.1});
+  const auto& law = gates.update({true, true, true, true}, {0.1, -0.1, -0.1, 0.1});
+  EXPECT_FALSE(law[0]);
+  EXPECT_TRUE(law[1]);
+  EXPECT_TRUE(law[2]);
+  EXPECT_FALSE(law[3]);
+  gates.reset();
+  for (bool stance : gates.stance_law()) EXPECT_TRUE(stance);
+}
+
+}  // namespace
+}  // namespace felis::reflex
