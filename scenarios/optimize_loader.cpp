@@ -21,6 +21,7 @@ void read_settings(MapReader& root, optimize::Nsga2Settings& s) {
   s.population = static_cast<unsigned>(root.integer_in("population", 128, Range::at_least(1)));
   s.generations = static_cast<unsigned>(root.integer_in("generations", 200, Range::at_least(0)));
   s.seed = static_cast<unsigned>(root.integer_in("seed", 1, Range::at_least(0)));
+  s.initial_spread = root.number_in("initial_spread", 0.0, Range::closed(0.0, 1.0));
   read_operator(root.optional_map("crossover"), s.crossover_probability,
                 s.crossover_distribution_index, Range{0.0, 1.0, true, false});
   read_operator(root.optional_map("mutation"), s.mutation_probability,

@@ -14,6 +14,7 @@
 #include <pagmo/problem.hpp>
 #include <pagmo/s11n.hpp>
 #include <pagmo/types.hpp>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -145,12 +146,33 @@ std::string run_signature(const Nsga2Settings& s, const std::vector<FreeParamete
        << format_number(s.crossover_distribution_index) << "\nmutation "
        << format_number(s.mutation_probability) << " "
        << format_number(s.mutation_distribution_index) << "\n";
+  if (s.initial_spread > 0.0) text << "initial_spread " << format_number(s.initial_spread) << "\n";
   for (const FreeParameter& p : parameters) {
-    text << "parameter " << p.name << " " << format_number(p.lower) << " " << format_number(p.upper)
-         << "\n";
+    text << "parameter " << p.name << " " << format_number(p.lower) << " "
+         << format_number(p.upper);
+    if (s.initial_spread > 0.0) text << " " << format_number(p.value);
+    text << "\n";
   }
   text << extra;
   return text.str();
+}
+
+// The initial decision vectors of Nsga2Settings::initial_spread > 0: the file's values first, then
+// values scattered around them, deterministic in the seed.
+std::vector<pagmo::vector_double> initial_around_values(const Nsga2Settings& s,
+                                                        const std::vector<FreeParameter>& params) {
+  std::mt19937_64 random(s.seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<pagmo::vector_double> xs;
+  for (unsigned i = 0; i < s.population; ++i) {
+    pagmo::vector_double x;
+    for (const FreeParameter& p : params) {
+      const double offset = i == 0 ? 0.0 : s.initial_spread * (p.upper - p.lower) * unit(random);
+      x.push_back(std::clamp(p.value + offset, p.lower, p.upper));
+    }
+    xs.push_back(std::move(x));
+  }
+  return xs;
 }
 
 std::vector<std::array<double, 2>> objective_pairs(const pagmo::population& population) {
@@ -377,8 +399,19 @@ OptimizationResult run_nsga2(const Objective& objective,
       udp.lower.push_back(p.lower);
       udp.upper.push_back(p.upper);
     }
-    population = pagmo::population(pagmo::problem(udp), pagmo::bfe(batch_evaluator),
-                                   settings.population, settings.seed);
+    if (settings.initial_spread > 0.0) {
+      const pagmo::problem problem(udp);
+      const std::vector<pagmo::vector_double> xs = initial_around_values(settings, parameters);
+      pagmo::vector_double flat;
+      for (const auto& x : xs) flat.insert(flat.end(), x.begin(), x.end());
+      const pagmo::vector_double f = pagmo::bfe(batch_evaluator)(problem, flat);
+      population = pagmo::population(problem, 0u, settings.seed);
+      for (std::size_t i = 0; i < xs.size(); ++i)
+        population.push_back(xs[i], pagmo::vector_double(f.begin() + 2 * i, f.begin() + 2 * i + 2));
+    } else {
+      population = pagmo::population(pagmo::problem(udp), pagmo::bfe(batch_evaluator),
+                                     settings.population, settings.seed);
+    }
     algorithm = pagmo::nsga2(1u, settings.crossover_probability,
                              settings.crossover_distribution_index, settings.mutation_probability,
                              settings.mutation_distribution_index, settings.seed + 1u);

@@ -26,6 +26,10 @@ struct Nsga2Settings {
   double mutation_probability = 0.3;  ///< Polynomial mutation probability, in [0, 1]. Paper: 0.3.
   double mutation_distribution_index = 50.0;  ///< Mutation eta_m, in [1, 100). pagmo's default 50.
   unsigned threads = 0;  ///< Evaluation threads, 0 = all hardware threads. Never changes results.
+  /// Initial population: 0 (default) = uniform over each parameter's range (pagmo's own); > 0 =
+  /// individual 0 at the parameter file's values and the others at value + initial_spread x
+  /// (upper - lower) x U(-1, 1), clipped to the range (a search started from a known solution).
+  double initial_spread = 0.0;
 };
 
 /// Evaluates the batches of a run (the initial population, then each generation's offspring).

@@ -314,3 +314,57 @@ TEST(RunNsga2, TemporariesOfAKilledWriteAreRemoved) {
 
 }  // namespace
 }  // namespace felis::optimize
+
+namespace felis::optimize {
+namespace {
+
+// Rows of a gen_NNNN.csv as numbers (header dropped).
+std::vector<std::vector<double>> read_rows(const fs::path& file) {
+  std::istringstream text(read(file));
+  std::string line;
+  std::getline(text, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(text, line)) {
+    std::vector<double> row;
+    std::istringstream cells(line);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(RunNsga2, InitialSpreadStartsAtTheFileValues) {
+  const Zdt1Objective zdt1(4);
+  std::vector<FreeParameter> parameters = zdt1.parameters();  // each in [0, 1]
+  const std::vector<double> values{0.5, 0.1, 0.95, 0.3};
+  for (std::size_t i = 0; i < parameters.size(); ++i) parameters[i].value = values[i];
+  Nsga2Settings settings = tiny_settings(2);
+  settings.generations = 0;
+  settings.initial_spread = 0.1;
+  const fs::path folder = fresh_folder("initial_spread");
+  run_in(folder, zdt1, parameters, settings);
+  const auto rows = read_rows(folder / "generations" / generation_file_name(0));
+  ASSERT_EQ(rows.size(), settings.population);
+  for (std::size_t i = 0; i < values.size(); ++i) EXPECT_NEAR(rows[0][1 + i], values[i], 1e-9);
+  bool any_moved = false;
+  for (const auto& row : rows) {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const double x = row[1 + i];
+      EXPECT_LE(std::abs(x - values[i]), 0.1 + 1e-9);  // spread x (upper - lower) = 0.1
+      EXPECT_GE(x, 0.0);
+      EXPECT_LE(x, 1.0);  // 0.95 + 0.1 is clipped
+      any_moved = any_moved || std::abs(x - values[i]) > 1e-6;
+    }
+  }
+  EXPECT_TRUE(any_moved);
+  // The same start at another thread count.
+  settings.threads = 1;
+  const fs::path again = fresh_folder("initial_spread_1");
+  run_in(again, zdt1, parameters, settings);
+  EXPECT_EQ(read(again / "generations" / generation_file_name(0)),
+            read(folder / "generations" / generation_file_name(0)));
+}
+
+}  // namespace
+}  // namespace felis::optimize
