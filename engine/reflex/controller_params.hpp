@@ -55,6 +55,11 @@ enum class EeSwingOffset {
   printed,  // l_EE + l_off_EF
   minus,    // l_EE - l_off_EF (the double minus read as a typo)
 };
+// Form of the PF term of eq 25 (S_EF).
+enum class EfSwingDrive {
+  printed,     // - G_EF^Y (1 - Y_EF): EF inhibited outside the PF burst, back to S_0,EF inside it
+  excitatory,  // + G_EF^Y Y_EF: the PF burst excites the elbow flexor (lifts the paw)
+};
 // Unit of every force signal F_leg, F^A, F^B, F^C fed to the laws.
 enum class ForceMeasure {
   newton,       // N
@@ -94,6 +99,7 @@ struct InterpretationOptions {
   SeLengthSource se_length_source = SeLengthSource::SF;
   EeSymbols ee_symbols = EeSymbols::printed;
   EeSwingOffset ee_swing_offset = EeSwingOffset::printed;
+  EfSwingDrive ef_swing_drive = EfSwingDrive::printed;
   ForceMeasure force_measure = ForceMeasure::body_weight;
   LengthMeasure length_measure = LengthMeasure::deviation;
   StretchRectification stretch_rectification = StretchRectification::none;
@@ -190,8 +196,8 @@ struct ControllerParams {
   double G_stance_V = 0.0;   // [s] distal muscles, per l_opt/s (lengthening > 0)
   double G_stance_Lp = 0.0;  // [-] hip and shoulder muscles
   double G_stance_Vp = 0.0;  // [s] hip and shoulder muscles
-  // The same postural reflex in the swing laws (every muscle): keeps the swing leg near the
-  // reference posture except where the PF signals drive it away.
+  // The same postural reflex in the swing laws (every muscle), gated by (1 - max(Y_1, Y_2)): off
+  // while the PF burst drives the swing, back once it is over so the leg re-extends for landing.
   double G_swing_L = 0.0;  // [-] per unit of l_CE / l_opt - 1
   double G_swing_V = 0.0;  // [s] per l_opt/s
   // Vestibular support reflex (ours): the knee and elbow extensors (VA, EE) of a stance leg get

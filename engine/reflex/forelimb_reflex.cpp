@@ -1,5 +1,7 @@
 #include "engine/reflex/forelimb_reflex.hpp"
 
+#include <algorithm>
+
 #include "engine/reflex/muscle_layout.hpp"
 #include "engine/reflex/sensor_signals.hpp"
 
@@ -75,16 +77,20 @@ std::array<double, 6> forelimb_swing_stimulation(const ForelimbInputs& in,
   s[fore::EE] = ee_baseline(p) - p.G_EE_Y * Y_elbow +
                 p.G_EE_L * Y_elbow * stretch(in, p, fore::EE, ee_offset);
   // Eq 25: S_EF = S_0,EF - G_EF^Y (1 - Y_EF) + G_EF^L Y_EF (l_EF - l_off,EF)
-  s[fore::EF] = p.S0_EF - p.G_EF_Y * (1.0 - Y_elbow) +
-                p.G_EF_L * Y_elbow * stretch(in, p, fore::EF, p.l_off_EF);
+  //         (or + G_EF^Y Y_EF with ef_swing_drive: excitatory)
+  const double ef_drive = p.options.ef_swing_drive == EfSwingDrive::printed
+                              ? -p.G_EF_Y * (1.0 - Y_elbow)
+                              : p.G_EF_Y * Y_elbow;
+  s[fore::EF] = p.S0_EF + ef_drive + p.G_EF_L * Y_elbow * stretch(in, p, fore::EF, p.l_off_EF);
   // Eq 26: S_WE = S_0,WE + G_WE^Y Y_WE
   s[fore::WE] = p.S0_WE + p.G_WE_Y * Y_wrist;
   // Eq 27: S_WF = S_0,WF + G_WF^Y (1 - Y_WF)
   s[fore::WF] = p.S0_WF + p.G_WF_Y * (1.0 - Y_wrist);
-  // Postural reflex of the swing leg (ours, 0 = printed).
+  // Postural reflex of the swing leg (ours, 0 = printed), once the PF burst is over.
+  const double landing_gate = 1.0 - std::max(in.Y[0], in.Y[1]);
   for (int m = 0; m < 6; ++m)
-    s[m] +=
-        swing_posture_feedback(in.fibre_length[m], in.optimal_length[m], in.fibre_velocity[m], p);
+    s[m] += landing_gate * swing_posture_feedback(in.fibre_length[m], in.optimal_length[m],
+                                                  in.fibre_velocity[m], p);
   return clip_stimulations(s);
 }
 

@@ -119,3 +119,40 @@ TEST(SupportFeedback, OwnForceIsNormalisedByMaxForceAndDelayed) {
 
 }  // namespace
 }  // namespace felis::reflex
+
+namespace felis::reflex {
+namespace {
+
+TEST(SupportFeedback, SwingPosturalReflexWaitsForThePfBurstToEnd) {
+  ControllerParams p = quiet_params();
+  p.G_BFA_Y = p.G_IP_Y = p.G_VA_Y = p.C_VA = p.G_BFP_Y = p.C_BFP = p.G_BFP_FS = 0.0;
+  p.G_BFA_LS = p.G_IP_LS = 0.0;
+  p.G_swing_L = 10.0;
+  p.G_swing_V = 1.0;
+  HindlimbInputs in = hind_inputs();  // VA: l/l_opt - 1 = 0.02, v/l_opt = 0.1
+  in.Y = {0.0, 0.0};
+  // Burst over: VA 0.1 + 10 * 0.02 + 1 * 0.1 = 0.4
+  EXPECT_NEAR(hindlimb_swing_stimulation(in, p)[hind::VA], 0.4, kTol);
+  in.Y = {0.25, 0.75};  // gate 1 - max(Y) = 0.25: 0.1 + 0.25 * 0.3 = 0.175
+  EXPECT_NEAR(hindlimb_swing_stimulation(in, p)[hind::VA], 0.175, kTol);
+  in.Y = {1.0, 0.0};  // inside the burst: no postural reflex
+  EXPECT_NEAR(hindlimb_swing_stimulation(in, p)[hind::VA], 0.1, kTol);
+}
+
+TEST(SupportFeedback, ExcitatoryElbowFlexorDriveOfEq25) {
+  ControllerParams p = quiet_params();
+  p.S0_EF = 0.1;
+  p.G_EF_Y = 0.5;
+  p.G_EF_L = 0.0;
+  ForelimbInputs in;
+  in.optimal_length.fill(0.025);
+  in.fibre_length.fill(0.025);
+  in.Y = {0.0, 0.6};  // Y_EF = PF_2 by default
+  // Printed: 0.1 - 0.5 * (1 - 0.6) = -0.1 -> clipped to 0.01; excitatory: 0.1 + 0.5 * 0.6 = 0.4
+  EXPECT_NEAR(forelimb_swing_stimulation(in, p)[fore::EF], kMinStimulation, kTol);
+  p.options.ef_swing_drive = EfSwingDrive::excitatory;
+  EXPECT_NEAR(forelimb_swing_stimulation(in, p)[fore::EF], 0.4, kTol);
+}
+
+}  // namespace
+}  // namespace felis::reflex
