@@ -107,9 +107,20 @@ parameters:
   G_stance_Vp: {value: 0.0}     # s; and their velocity reflex
   G_swing_L: {value: 0.0}       # swing laws: stretch reflex of every muscle, + G (l_CE/l_opt - 1)
   G_swing_V: {value: 0.0}       # s; swing laws: velocity reflex, + G v_CE/l_opt
+  lambda_IP: {value: 0.0}       # l_opt; swing set-point shift per unit Y (options.swing_posture: shifted)
+  lambda_BFA: {value: 0.0}      # l_opt
+  lambda_BFP: {value: 0.0}      # l_opt
+  lambda_VA: {value: 0.0}       # l_opt
+  lambda_SF: {value: 0.0}       # l_opt
+  lambda_SE: {value: 0.0}       # l_opt
+  lambda_EF: {value: 0.0}       # l_opt
+  lambda_EE: {value: 0.0}       # l_opt
+  lambda_WF: {value: 0.0}       # l_opt
+  lambda_WE: {value: 0.0}       # l_opt
   G_tilt_roll: {value: 0.0}     # 1/rad; vestibular reflex: VA/EE + G x roll that lowers the leg's side
   G_tilt_pitch: {value: 0.0}    # 1/rad; VA/EE + G x pitch that lowers the leg's girdle
   swing_onset_rg: {value: 0.0}  # RG output that starts a swing with options.swing_onset: cpg
+  swing_onset_delay: {value: 0.0}  # s; no CPG-started swing before this time
 
   # --- Sensing (not in the paper) ---
   stance_F_on: {value: 0.05}    # stance when the foot force exceeds 5 % of body weight
@@ -126,6 +137,7 @@ options:
   ee_symbols: printed                    # eqs 18, 24 print S_0,SE and G_SF^F for EE (printed | own)
   ee_swing_offset: printed               # eq 24 (l_EE - (-l_off,EF)) = l_EE + l_off_EF (printed | minus)
   ef_swing_drive: printed                # eq 25: - G_EF^Y (1 - Y_EF) as printed (printed | excitatory)
+  swing_posture: gated                   # swing postural reflex off during the PF burst, or set point shifted by Y (gated | shifted)
   force_measure: body_weight             # F / (m g) (body_weight | newton | leg_share)
   length_measure: deviation              # l = l_CE - l_opt in m: l_off of 0.2-0.6 mm is a small stretch (deviation | absolute | normalised_deviation)
   stretch_rectification: none            # (l - l_off) signed, as printed (none | positive_part)

@@ -55,6 +55,11 @@ enum class EeSwingOffset {
   printed,  // l_EE + l_off_EF
   minus,    // l_EE - l_off_EF (the double minus read as a typo)
 };
+// How the swing legs' postural reflex (G_swing_L, G_swing_V) meets the PF signals.
+enum class SwingPosture {
+  gated,    // (1 - max(Y_1, Y_2)) x reflex: off during the PF burst, back for landing
+  shifted,  // always on, its set point shifted by lambda_m Y_m (an equilibrium-point swing)
+};
 // Form of the PF term of eq 25 (S_EF).
 enum class EfSwingDrive {
   printed,     // - G_EF^Y (1 - Y_EF): EF inhibited outside the PF burst, back to S_0,EF inside it
@@ -100,6 +105,7 @@ struct InterpretationOptions {
   EeSymbols ee_symbols = EeSymbols::printed;
   EeSwingOffset ee_swing_offset = EeSwingOffset::printed;
   EfSwingDrive ef_swing_drive = EfSwingDrive::printed;
+  SwingPosture swing_posture = SwingPosture::gated;
   ForceMeasure force_measure = ForceMeasure::body_weight;
   LengthMeasure length_measure = LengthMeasure::deviation;
   StretchRectification stretch_rectification = StretchRectification::none;
@@ -200,6 +206,11 @@ struct ControllerParams {
   // while the PF burst drives the swing, back once it is over so the leg re-extends for landing.
   double G_swing_L = 0.0;  // [-] per unit of l_CE / l_opt - 1
   double G_swing_V = 0.0;  // [s] per l_opt/s
+  // Set-point shifts of that reflex with swing_posture: shifted, per muscle, in units of l_opt per
+  // unit of the muscle's PF signal (< 0: the muscle shortens the leg that way, e.g. IP flexes).
+  double lambda_IP = 0.0, lambda_BFA = 0.0, lambda_BFP = 0.0, lambda_VA = 0.0;  // [l_opt]
+  double lambda_SF = 0.0, lambda_SE = 0.0, lambda_EF = 0.0, lambda_EE = 0.0;    // [l_opt]
+  double lambda_WF = 0.0, lambda_WE = 0.0;                                      // [l_opt]
   // Vestibular support reflex (ours): the knee and elbow extensors (VA, EE) of a stance leg get
   // + G_tilt_roll x (how far the torso's roll lowers this leg's side) + G_tilt_pitch x (how far the
   // pitch lowers this leg's girdle). Sagittal-hinge legs cannot step sideways, so roll can only be
@@ -208,6 +219,8 @@ struct ControllerParams {
   double G_tilt_pitch = 0.0;  // [1/rad]
   // RG output above which a loaded leg starts its swing, with options.swing_onset = cpg [-].
   double swing_onset_rg = 0.0;
+  // No CPG-started swing before this time [s] (the cat settles on four feet first).
+  double swing_onset_delay = 0.0;
 
   // --- Sensing (ours) ---
   double stance_F_on = 0.05;   // stance starts when the foot force rises above this

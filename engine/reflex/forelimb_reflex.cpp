@@ -1,7 +1,5 @@
 #include "engine/reflex/forelimb_reflex.hpp"
 
-#include <algorithm>
-
 #include "engine/reflex/muscle_layout.hpp"
 #include "engine/reflex/sensor_signals.hpp"
 
@@ -86,11 +84,13 @@ std::array<double, 6> forelimb_swing_stimulation(const ForelimbInputs& in,
   s[fore::WE] = p.S0_WE + p.G_WE_Y * Y_wrist;
   // Eq 27: S_WF = S_0,WF + G_WF^Y (1 - Y_WF)
   s[fore::WF] = p.S0_WF + p.G_WF_Y * (1.0 - Y_wrist);
-  // Postural reflex of the swing leg (ours, 0 = printed), once the PF burst is over.
-  const double landing_gate = 1.0 - std::max(in.Y[0], in.Y[1]);
+  // Postural reflex of the swing leg (ours, 0 = printed; options.swing_posture).
+  const std::array<double, 6> own_Y{Y_shoulder, Y_shoulder, Y_elbow, Y_elbow, Y_wrist, Y_wrist};
+  const std::array<double, 6> lambda{p.lambda_SF, p.lambda_SE, p.lambda_EF,
+                                     p.lambda_EE, p.lambda_WF, p.lambda_WE};
   for (int m = 0; m < 6; ++m)
-    s[m] += landing_gate * swing_posture_feedback(in.fibre_length[m], in.optimal_length[m],
-                                                  in.fibre_velocity[m], p);
+    s[m] += swing_posture_feedback(in.fibre_length[m], in.optimal_length[m], in.fibre_velocity[m],
+                                   in.Y, own_Y[m], lambda[m], p);
   return clip_stimulations(s);
 }
 

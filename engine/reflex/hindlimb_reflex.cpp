@@ -1,7 +1,5 @@
 #include "engine/reflex/hindlimb_reflex.hpp"
 
-#include <algorithm>
-
 #include "engine/reflex/muscle_layout.hpp"
 #include "engine/reflex/sensor_signals.hpp"
 
@@ -64,11 +62,12 @@ std::array<double, 4> hindlimb_swing_stimulation(const HindlimbInputs& in,
   s[hind::VA] = p.S0_VA - p.G_VA_Y * Y_IP + p.C_VA;
   // Eq 15: S_BFP = S_0,BFP + G_BFP^y Y_BFP - C_BFP + G_BFP^F F_leg   (G_BFP^F here = G_BFP_FS)
   s[hind::BFP] = p.S0_BFP + p.G_BFP_Y * Y_BFP - p.C_BFP + p.G_BFP_FS * in.F_leg;
-  // Postural reflex of the swing leg (ours, 0 = printed), once the PF burst is over.
-  const double landing_gate = 1.0 - std::max(in.Y[0], in.Y[1]);
+  // Postural reflex of the swing leg (ours, 0 = printed; options.swing_posture).
+  const std::array<double, 4> own_Y{Y_IP, Y_IP, Y_BFP, Y_IP};
+  const std::array<double, 4> lambda{p.lambda_IP, p.lambda_BFA, p.lambda_BFP, p.lambda_VA};
   for (int m = 0; m < 4; ++m)
-    s[m] += landing_gate * swing_posture_feedback(in.fibre_length[m], in.optimal_length[m],
-                                                  in.fibre_velocity[m], p);
+    s[m] += swing_posture_feedback(in.fibre_length[m], in.optimal_length[m], in.fibre_velocity[m],
+                                   in.Y, own_Y[m], lambda[m], p);
   return clip_stimulations(s);
 }
 

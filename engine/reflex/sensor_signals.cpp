@@ -49,10 +49,15 @@ double stance_posture_feedback(double fibre_length, double optimal_length, doubl
 }
 
 double swing_posture_feedback(double fibre_length, double optimal_length, double fibre_velocity,
+                              const std::array<double, 2>& Y, double Y_m, double lambda,
                               const ControllerParams& p) {
   if (p.G_swing_L == 0.0 && p.G_swing_V == 0.0) return 0.0;
-  return p.G_swing_L * (fibre_length / optimal_length - 1.0) +
-         p.G_swing_V * fibre_velocity / optimal_length;
+  const double velocity_term = p.G_swing_V * fibre_velocity / optimal_length;
+  if (p.options.swing_posture == SwingPosture::gated) {
+    const double gate = 1.0 - std::max(Y[0], Y[1]);
+    return gate * (p.G_swing_L * (fibre_length / optimal_length - 1.0) + velocity_term);
+  }
+  return p.G_swing_L * (fibre_length / optimal_length - 1.0 - lambda * Y_m) + velocity_term;
 }
 
 }  // namespace felis::reflex

@@ -156,3 +156,28 @@ TEST(SupportFeedback, ExcitatoryElbowFlexorDriveOfEq25) {
 
 }  // namespace
 }  // namespace felis::reflex
+
+namespace felis::reflex {
+namespace {
+
+TEST(SupportFeedback, ShiftedSwingPostureMovesTheSetPointWithY) {
+  ControllerParams p = quiet_params();
+  p.G_BFA_Y = p.G_IP_Y = p.G_VA_Y = p.C_VA = p.G_BFP_Y = p.C_BFP = p.G_BFP_FS = 0.0;
+  p.G_BFA_LS = p.G_IP_LS = 0.0;
+  p.options.swing_posture = SwingPosture::shifted;
+  p.G_swing_L = 10.0;
+  p.G_swing_V = 0.0;
+  p.lambda_IP = -0.05;  // IP wants to be 5 % of l_opt shorter per unit Y_IP (hip flexion)
+  p.lambda_BFP = 0.1;
+  HindlimbInputs in = hind_inputs();  // IP: l/l_opt - 1 = +0.05; BFP: 0
+  in.Y = {0.6, 0.5};                  // Y_IP = PF_1 = 0.6, Y_BFP = PF_2 = 0.5
+  const auto s = hindlimb_swing_stimulation(in, p);
+  // IP: 0.1 + 10 (0.05 + 0.05 * 0.6) = 0.1 + 0.8 = 0.9 ; BFP: 0.1 + 10 (0 - 0.1 * 0.5) = -0.4 -> 0.01
+  EXPECT_NEAR(s[hind::IP], 0.9, kTol);
+  EXPECT_NEAR(s[hind::BFP], kMinStimulation, kTol);
+  // Not gated: at Y = 0 the plain postural reflex, also during the burst for lambda = 0 (VA).
+  EXPECT_NEAR(s[hind::VA], 0.1 + 10 * 0.02, kTol);
+}
+
+}  // namespace
+}  // namespace felis::reflex

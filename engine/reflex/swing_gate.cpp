@@ -3,16 +3,18 @@
 namespace felis::reflex {
 
 SwingGate::SwingGate(const ControllerParams& params)
-    : onset_(params.options.swing_onset), threshold_(params.swing_onset_rg) {}
+    : onset_(params.options.swing_onset),
+      threshold_(params.swing_onset_rg),
+      delay_(params.swing_onset_delay) {}
 
-bool SwingGate::update(bool loaded, double rg_output) {
+bool SwingGate::update(bool loaded, double rg_output, double t) {
   if (onset_ == SwingOnset::load) {
     in_swing_ = !loaded;
     return !in_swing_;
   }
   const bool above = rg_output > threshold_;
-  if (!in_swing_ && started_ && above && !above_) in_swing_ = true;  // flexor burst begins
-  if (in_swing_ && loaded && !above) in_swing_ = false;              // touch-down after it
+  if (!in_swing_ && started_ && above && !above_ && t >= delay_) in_swing_ = true;  // burst begins
+  if (in_swing_ && loaded && !above) in_swing_ = false;  // touch-down after it
   above_ = above;
   started_ = true;
   return !in_swing_;
@@ -28,9 +30,9 @@ LegSwingGates::LegSwingGates(const ControllerParams& params)
     : gates_{SwingGate(params), SwingGate(params), SwingGate(params), SwingGate(params)} {}
 
 const std::array<bool, 4>& LegSwingGates::update(const std::array<bool, 4>& loaded,
-                                                 const std::array<double, 4>& rg_output) {
+                                                 const std::array<double, 4>& rg_output, double t) {
   for (int leg = 0; leg < 4; ++leg)
-    stance_law_[leg] = gates_[leg].update(loaded[leg], rg_output[leg]);
+    stance_law_[leg] = gates_[leg].update(loaded[leg], rg_output[leg], t);
   return stance_law_;
 }
 

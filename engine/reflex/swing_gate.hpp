@@ -17,9 +17,10 @@ class SwingGate {
  public:
   explicit SwingGate(const ControllerParams& params);
 
-  // One sample: the leg's foot load flag (stance detector) and RG output (y_f - y_e).
-  // Returns true when the leg runs its stance law.
-  bool update(bool loaded, double rg_output);
+  // One sample at time t [s]: the leg's foot load flag (stance detector) and RG output
+  // (y_f - y_e). Returns true when the leg runs its stance law. Before swing_onset_delay no
+  // crossing starts a swing.
+  bool update(bool loaded, double rg_output, double t = 1e300);
   bool stance_law() const { return !in_swing_; }
   // Back to the start: stance law, no RG crossing seen yet.
   void reset();
@@ -27,6 +28,7 @@ class SwingGate {
  private:
   SwingOnset onset_;
   double threshold_;
+  double delay_;
   bool in_swing_ = false;
   bool above_ = false;    // RG output above the threshold at the previous sample
   bool started_ = false;  // a first sample was seen (no crossing is counted at the first)
@@ -37,7 +39,7 @@ class LegSwingGates {
  public:
   explicit LegSwingGates(const ControllerParams& params);
   const std::array<bool, 4>& update(const std::array<bool, 4>& loaded,
-                                    const std::array<double, 4>& rg_output);
+                                    const std::array<double, 4>& rg_output, double t = 1e300);
   const std::array<bool, 4>& stance_law() const { return stance_law_; }
   void reset();
 

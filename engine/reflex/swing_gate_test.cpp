@@ -56,3 +56,19 @@ TEST(LegSwingGates, OneGatePerLeg) {
 
 }  // namespace
 }  // namespace felis::reflex
+
+namespace felis::reflex {
+namespace {
+
+TEST(SwingGate, NoCpgOnsetBeforeTheDelay) {
+  ControllerParams p = cpg_params(0.3);
+  p.swing_onset_delay = 0.5;
+  SwingGate gate{p};
+  EXPECT_TRUE(gate.update(true, 0.0, 0.0));
+  EXPECT_TRUE(gate.update(true, 0.4, 0.1));  // a crossing before 0.5 s is ignored
+  EXPECT_TRUE(gate.update(true, 0.0, 0.3));
+  EXPECT_FALSE(gate.update(true, 0.4, 0.6));  // the next one after it starts a swing
+}
+
+}  // namespace
+}  // namespace felis::reflex

@@ -45,7 +45,7 @@ void ReflexCpgController::compute_stimulations(const body::Sensors& sensors, dou
   rhythm_.step(dt, contact);
   pattern_.step(dt, rhythm_.outputs());
 
-  inputs_.stance = swing_gates_.update(stance, rhythm_.outputs());
+  inputs_.stance = swing_gates_.update(stance, rhythm_.outputs(), sensors.time);
   inputs_.ground_force = sensors.foot_force;
   inputs_.torso_roll = sensors.torso_roll;
   inputs_.torso_pitch = sensors.torso_pitch;
