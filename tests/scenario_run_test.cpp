@@ -43,6 +43,20 @@ TEST(Scenario, StandOnMusclesAlone) {
   EXPECT_GT(rec.at(rec.rows() - 1, rec.column("LF_EE_force")), 5.0);
 }
 
+// The paper's stance laws plus the support feedback (docs/model.md) hold the cat up for 20 s, on
+// its muscles; the printed laws alone (paper.yaml) fall within 1 s in the same scenario.
+TEST(Scenario, StandOnReflexLawsWithSupportFeedback) {
+  const sim::EpisodeResult r = run("stand_reflex.yaml", {"duration=20"});
+  expect_standing(r);
+  const sim::Recording& rec = r.recording;
+  EXPECT_GT(rec.at(rec.rows() - 1, rec.column("LH_VA_force")), 10.0);
+  EXPECT_GT(rec.at(rec.rows() - 1, rec.column("LF_EE_force")), 5.0);
+  const std::string paper = (kConfigs / "params" / "paper.yaml").string();
+  const sim::EpisodeResult printed = run("stand_reflex.yaml", {"controller.params=" + paper});
+  EXPECT_TRUE(printed.summary.fell);
+  EXPECT_LT(printed.summary.t_stop, 2.0);
+}
+
 struct RhythmStats {
   double period = 0.0;
   std::array<neural::PhaseOffsetStatistics, 4> offset;  // relative to LH

@@ -48,7 +48,7 @@ legs:
 # knee + ankle (20 deg).
 knee_ankle:
   enabled: true
-  stiffness: 3.0  # N m/rad
+  stiffness: 10.0  # N m/rad
   damping: 0.01   # N m s/rad
 
 # Muscles (engine/muscle). Derivations and the standing strength check: docs/model.md, "Muscles".

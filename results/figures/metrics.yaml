@@ -14,63 +14,63 @@ gaits:
   walk:
     scenario: configs/walk.yaml
     duration: 5
-    distance: 0.135531
-    mean_speed: 0.162702
+    distance: 0.129714
+    mean_speed: 0.179908
     steady_speed: 0
     fell: true
-    t_stop: 0.833
+    t_stop: 0.721
     fall_reason: 'body contact'
     torso_ax_range: [0, 0]
     torso_ax_rms: 0
     torso_height_mean: 0
-    F1: 34857
-    F2: 145.85
-    f_stim: 1484.23
-    f_fall: 83.34
-    f_dis: 2.86447
-    f_osc: 116.449
+    F1: 34762.5
+    F2: 135.388
+    f_stim: 1271.17
+    f_fall: 85.58
+    f_dis: 2.87029
+    f_osc: 109.586
     stride_frequency: 0
     strides: 0
     duty_factor: {LF: 0, RF: 0, LH: 0, RH: 0}
   slow:
     scenario: configs/slow.yaml
     duration: 5
-    distance: 0.135085
-    mean_speed: 0.162362
+    distance: 0.129766
+    mean_speed: 0.179981
     steady_speed: 0
     fell: true
-    t_stop: 0.832
+    t_stop: 0.721
     fall_reason: 'body contact'
     torso_ax_range: [0, 0]
     torso_ax_rms: 0
     torso_height_mean: 0
-    F1: 34864.9
-    F2: 145.844
-    f_stim: 1483.25
-    f_fall: 83.36
-    f_dis: 2.86491
-    f_osc: 116.464
+    F1: 34761.1
+    F2: 135.507
+    f_stim: 1270.87
+    f_fall: 85.58
+    f_dis: 2.87023
+    f_osc: 109.689
     stride_frequency: 0
     strides: 0
     duty_factor: {LF: 0, RF: 0, LH: 0, RH: 0}
   trot:
     scenario: configs/trot.yaml
     duration: 5
-    distance: 0.138103
-    mean_speed: 0.179121
+    distance: 0.137572
+    mean_speed: 0.188972
     steady_speed: 0
     fell: true
-    t_stop: 0.771
+    t_stop: 0.728
     fall_reason: 'body contact'
     torso_ax_range: [0, 0]
     torso_ax_rms: 0
     torso_height_mean: 0
-    F1: 34702.3
-    F2: 137.811
-    f_stim: 1379.81
-    f_fall: 84.58
-    f_dis: 2.8619
-    f_osc: 110.736
+    F1: 34604
+    F2: 147.998
+    f_stim: 1270.04
+    f_fall: 85.44
+    f_dis: 2.86243
+    f_osc: 120.46
     stride_frequency: 0
     strides: 0
     duty_factor: {LF: 0, RF: 0, LH: 0, RH: 0}
