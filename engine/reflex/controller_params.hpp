@@ -215,8 +215,10 @@ struct ControllerParams {
   // + G_tilt_roll x (how far the torso's roll lowers this leg's side) + G_tilt_pitch x (how far the
   // pitch lowers this leg's girdle). Sagittal-hinge legs cannot step sideways, so roll can only be
   // corrected by leg length.
-  double G_tilt_roll = 0.0;   // [1/rad]
-  double G_tilt_pitch = 0.0;  // [1/rad]
+  double G_tilt_roll = 0.0;        // [1/rad]
+  double G_tilt_pitch = 0.0;       // [1/rad]
+  double G_tilt_roll_rate = 0.0;   // [s/rad] the same for the rate of that side drop
+  double G_tilt_pitch_rate = 0.0;  // [s/rad] and of the girdle drop
   // RG output above which a loaded leg starts its swing, with options.swing_onset = cpg [-].
   double swing_onset_rg = 0.0;
   // No CPG-started swing before this time [s] (the cat settles on four feet first).

@@ -48,8 +48,7 @@ std::array<double, 6> forelimb_stance_stimulation(const ForelimbInputs& in,
   // Eq 21: S_WF = S_0,WF + C_WF
   s[fore::WF] = p.S0_WF + p.C_WF;
   // Support feedback (ours, 0 = printed): EE's own F+, vestibular and postural reflexes.
-  s[fore::EE] += p.G_EE_Fplus * in.own_force[fore::EE] + p.G_tilt_roll * in.side_drop +
-                 p.G_tilt_pitch * in.girdle_drop;
+  s[fore::EE] += p.G_EE_Fplus * in.own_force[fore::EE] + vestibular_feedback(in, p);
   for (int m = 0; m < 6; ++m) {
     const bool proximal = m == fore::SF || m == fore::SE;
     s[m] += stance_posture_feedback(in.fibre_length[m], in.optimal_length[m], in.fibre_velocity[m],

@@ -21,8 +21,10 @@ struct ForelimbInputs {
   std::array<double, 6> own_force{};       // [F_max] F_m / F_max,m (support feedback)
   std::array<double, 6> fibre_velocity{};  // [m/s] v_CE, + lengthening (support feedback)
   std::array<double, 2> Y{};               // [0, 1] this leg's PF_1, PF_2 outputs
-  double side_drop = 0.0;    // [rad] torso roll that lowers this leg's side (vestibular reflex)
-  double girdle_drop = 0.0;  // [rad] torso pitch that lowers this leg's girdle
+  double side_drop = 0.0;       // [rad] torso roll that lowers this leg's side (vestibular reflex)
+  double girdle_drop = 0.0;     // [rad] torso pitch that lowers this leg's girdle
+  double side_drop_rate = 0.0;  // [rad/s] d/dt side_drop
+  double girdle_drop_rate = 0.0;  // [rad/s] d/dt girdle_drop
 };
 
 // Eqs 16-21. Uses params as given (call resolve_shared_rows first for tied Table I rows).

@@ -39,8 +39,7 @@ std::array<double, 4> hindlimb_stance_stimulation(const HindlimbInputs& in,
   s[hind::VA] = p.S0_VA + p.G_VA_F * interlimb;
   // Support feedback (ours, 0 = printed): VA's own F+ (III-B-1 text), vestibular and postural
   // reflexes.
-  s[hind::VA] += p.G_VA_Fplus * in.own_force[hind::VA] + p.G_tilt_roll * in.side_drop +
-                 p.G_tilt_pitch * in.girdle_drop;
+  s[hind::VA] += p.G_VA_Fplus * in.own_force[hind::VA] + vestibular_feedback(in, p);
   for (int m = 0; m < 4; ++m) {
     const bool proximal = m == hind::IP || m == hind::BFA;
     s[m] += stance_posture_feedback(in.fibre_length[m], in.optimal_length[m], in.fibre_velocity[m],

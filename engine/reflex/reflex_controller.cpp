@@ -60,7 +60,8 @@ std::array<double, kNumMuscles> ReflexController::step(const ReflexInputs& input
     const NeighbourLegs other = neighbour_legs(leg);
     const int first = first_muscle(leg);
     // Left legs (LF, LH) drop with negative roll, right legs with positive roll.
-    const double side_drop = (leg == kLF || leg == kLH) ? -inputs.torso_roll : inputs.torso_roll;
+    const double side_sign = (leg == kLF || leg == kLH) ? -1.0 : 1.0;
+    const double girdle_sign = is_forelimb(leg) ? 1.0 : -1.0;
     if (is_forelimb(leg)) {
       ForelimbInputs in;
       in.F_leg = force[leg];
@@ -74,8 +75,10 @@ std::array<double, kNumMuscles> ReflexController::step(const ReflexInputs& input
         in.fibre_velocity[m] = velocity[first + m];
       }
       in.Y = inputs.Y[leg];
-      in.side_drop = side_drop;
-      in.girdle_drop = inputs.torso_pitch;
+      in.side_drop = side_sign * inputs.torso_roll;
+      in.side_drop_rate = side_sign * inputs.torso_roll_rate;
+      in.girdle_drop = girdle_sign * inputs.torso_pitch;
+      in.girdle_drop_rate = girdle_sign * inputs.torso_pitch_rate;
       const auto s = inputs.stance[leg] ? forelimb_stance_stimulation(in, params_)
                                         : forelimb_swing_stimulation(in, params_);
       for (int m = 0; m < kForelimbMuscles; ++m) stimulation[first + m] = s[m];
@@ -92,8 +95,10 @@ std::array<double, kNumMuscles> ReflexController::step(const ReflexInputs& input
         in.fibre_velocity[m] = velocity[first + m];
       }
       in.Y = inputs.Y[leg];
-      in.side_drop = side_drop;
-      in.girdle_drop = -inputs.torso_pitch;
+      in.side_drop = side_sign * inputs.torso_roll;
+      in.side_drop_rate = side_sign * inputs.torso_roll_rate;
+      in.girdle_drop = girdle_sign * inputs.torso_pitch;
+      in.girdle_drop_rate = girdle_sign * inputs.torso_pitch_rate;
       const auto s = inputs.stance[leg] ? hindlimb_stance_stimulation(in, params_)
                                         : hindlimb_swing_stimulation(in, params_);
       for (int m = 0; m < kHindlimbMuscles; ++m) stimulation[first + m] = s[m];

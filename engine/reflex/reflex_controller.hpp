@@ -27,8 +27,10 @@ struct ReflexInputs {
   std::array<double, kNumMuscles> muscle_force{};    // [N] MTU force, flat muscle order
   std::array<double, kNumMuscles> max_force{};       // [N] F_max, flat muscle order (> 0)
   std::array<double, kNumMuscles> fibre_velocity{};  // [m/s] v_CE, + lengthening
-  double torso_roll = 0.0;   // [rad] about x (forward); + lowers the right side
-  double torso_pitch = 0.0;  // [rad] about y (left); + lowers the nose
+  double torso_roll = 0.0;        // [rad] about x (forward); + lowers the right side
+  double torso_pitch = 0.0;       // [rad] about y (left); + lowers the nose
+  double torso_roll_rate = 0.0;   // [rad/s]
+  double torso_pitch_rate = 0.0;  // [rad/s]
 };
 
 class ReflexController {

@@ -49,6 +49,15 @@ double swing_posture_feedback(double fibre_length, double optimal_length, double
                               const std::array<double, 2>& Y, double Y_m, double lambda,
                               const ControllerParams& params);
 
+// The vestibular support term of VA / EE in stance: G_tilt_roll side_drop + G_tilt_roll_rate
+// side_drop_rate + G_tilt_pitch girdle_drop + G_tilt_pitch_rate girdle_drop_rate, for any limb
+// inputs with those four fields.
+template <class LimbInputs>
+double vestibular_feedback(const LimbInputs& in, const ControllerParams& p) {
+  return p.G_tilt_roll * in.side_drop + p.G_tilt_roll_rate * in.side_drop_rate +
+         p.G_tilt_pitch * in.girdle_drop + p.G_tilt_pitch_rate * in.girdle_drop_rate;
+}
+
 // Clips a stimulation to the muscle's valid range [kMinStimulation, kMaxStimulation];
 // NaN becomes kMinStimulation so a bad input can never drive a muscle.
 double clip_stimulation(double stimulation);

@@ -172,11 +172,37 @@ TEST(SupportFeedback, ShiftedSwingPostureMovesTheSetPointWithY) {
   HindlimbInputs in = hind_inputs();  // IP: l/l_opt - 1 = +0.05; BFP: 0
   in.Y = {0.6, 0.5};                  // Y_IP = PF_1 = 0.6, Y_BFP = PF_2 = 0.5
   const auto s = hindlimb_swing_stimulation(in, p);
-  // IP: 0.1 + 10 (0.05 + 0.05 * 0.6) = 0.1 + 0.8 = 0.9 ; BFP: 0.1 + 10 (0 - 0.1 * 0.5) = -0.4 -> 0.01
+  // IP: 0.1 + 10 (0.05 + 0.05 * 0.6) = 0.1 + 0.8 = 0.9 ; BFP: 0.1 + 10 (0 - 0.1 * 0.5) = -0.4 ->
+  // 0.01
   EXPECT_NEAR(s[hind::IP], 0.9, kTol);
   EXPECT_NEAR(s[hind::BFP], kMinStimulation, kTol);
   // Not gated: at Y = 0 the plain postural reflex, also during the burst for lambda = 0 (VA).
   EXPECT_NEAR(s[hind::VA], 0.1 + 10 * 0.02, kTol);
+}
+
+}  // namespace
+}  // namespace felis::reflex
+
+namespace felis::reflex {
+namespace {
+
+TEST(SupportFeedback, ControllerRoutesAttitudeRatesLikeTheAngles) {
+  ControllerParams p = quiet_params();
+  p.G_tilt_roll_rate = 0.5;
+  p.G_tilt_pitch_rate = 0.2;
+  ReflexInputs in;
+  in.stance = {true, true, true, true};
+  in.fibre_length.fill(0.03);
+  in.optimal_length.fill(0.03);
+  in.max_force.fill(100.0);
+  in.torso_roll_rate = 0.4;    // rad/s, right side going down
+  in.torso_pitch_rate = -0.5;  // rad/s, nose going up
+  ReflexController reflex(p, 40.0, 0.001);
+  const auto s = reflex.step(in);
+  // RF: 0.1 + 0.5 * 0.4 + 0.2 * (-0.5) = 0.2; LH: 0.1 - 0.2 + 0.1 = 0 -> 0.01; RH: 0.1 + 0.2 + 0.1
+  EXPECT_NEAR(s[flat_muscle_index(kRF, fore::EE)], 0.2, kTol);
+  EXPECT_NEAR(s[flat_muscle_index(kLH, hind::VA)], kMinStimulation, kTol);
+  EXPECT_NEAR(s[flat_muscle_index(kRH, hind::VA)], 0.4, kTol);
 }
 
 }  // namespace

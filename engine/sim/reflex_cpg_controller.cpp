@@ -33,6 +33,7 @@ void ReflexCpgController::reset_controller(const body::Sensors&) {
   reflex_.reset();  // rebuilt, with fresh delay lines, at the first step
   stance_.reset();
   swing_gates_.reset();
+  have_attitude_ = false;
 }
 
 void ReflexCpgController::compute_stimulations(const body::Sensors& sensors, double dt,
@@ -47,6 +48,11 @@ void ReflexCpgController::compute_stimulations(const body::Sensors& sensors, dou
 
   inputs_.stance = swing_gates_.update(stance, rhythm_.outputs(), sensors.time);
   inputs_.ground_force = sensors.foot_force;
+  // Rates by difference of successive samples (0 at the first one).
+  inputs_.torso_roll_rate = have_attitude_ ? (sensors.torso_roll - inputs_.torso_roll) / dt : 0.0;
+  inputs_.torso_pitch_rate =
+      have_attitude_ ? (sensors.torso_pitch - inputs_.torso_pitch) / dt : 0.0;
+  have_attitude_ = true;
   inputs_.torso_roll = sensors.torso_roll;
   inputs_.torso_pitch = sensors.torso_pitch;
   for (int i = 0; i < muscle::kNumMuscles; ++i) {

@@ -41,6 +41,7 @@ class ReflexCpgController final : public MuscleDrivenController {
   reflex::LegStanceDetectors stance_;
   reflex::LegSwingGates swing_gates_;
   reflex::ReflexInputs inputs_;
+  bool have_attitude_ = false;  // inputs_ holds a previous roll/pitch sample
 };
 
 }  // namespace felis::sim
