@@ -178,7 +178,7 @@ EpisodeResult run_episode(const EpisodeSpec& spec, Controller& controller,
     time.pop_back();
     for (auto& st : stance_series) st.pop_back();
   }
-  sum.gait = gait_metrics(time, stance_series, spec.measure_from);
+  sum.gait = gait_metrics(time, stance_series, spec.measure_from, spec.min_swing);
   return result;
 }
 

@@ -9,17 +9,22 @@ namespace {
 constexpr int kReferenceLeg = 2;  // LH
 
 std::vector<double> touchdowns(const std::vector<double>& time, const std::vector<double>& stance,
-                               double from) {
+                               double from, double min_swing) {
   std::vector<double> out;
-  for (std::size_t i = 1; i < time.size(); ++i)
-    if (time[i] >= from && stance[i - 1] < 0.5 && stance[i] >= 0.5) out.push_back(time[i]);
+  double lift_off = -1e300;  // time of the latest stance -> swing transition
+  for (std::size_t i = 1; i < time.size(); ++i) {
+    if (stance[i - 1] >= 0.5 && stance[i] < 0.5) lift_off = time[i];
+    const bool touch_down = stance[i - 1] < 0.5 && stance[i] >= 0.5;
+    if (touch_down && time[i] >= from && time[i] - lift_off >= min_swing) out.push_back(time[i]);
+  }
   return out;
 }
 
 }  // namespace
 
 GaitMetrics gait_metrics(const std::vector<double>& time,
-                         const std::array<std::vector<double>, 4>& stance, double from) {
+                         const std::array<std::vector<double>, 4>& stance, double from,
+                         double min_swing) {
   GaitMetrics m;
   for (int leg = 0; leg < 4; ++leg) {
     double in_stance = 0.0;
@@ -31,7 +36,7 @@ GaitMetrics gait_metrics(const std::vector<double>& time,
       }
     m.duty_factor[leg] = samples ? in_stance / samples : 0.0;
   }
-  const std::vector<double> reference = touchdowns(time, stance[kReferenceLeg], from);
+  const std::vector<double> reference = touchdowns(time, stance[kReferenceLeg], from, min_swing);
   if (reference.size() < 2) return m;
   std::vector<double> periods;
   for (std::size_t i = 1; i < reference.size(); ++i)
@@ -43,7 +48,7 @@ GaitMetrics gait_metrics(const std::vector<double>& time,
 
   for (int leg = 0; leg < 4; ++leg) {
     if (leg == kReferenceLeg) continue;
-    const std::vector<double> own = touchdowns(time, stance[leg], from);
+    const std::vector<double> own = touchdowns(time, stance[leg], from, min_swing);
     double sum_cos = 0.0, sum_sin = 0.0;
     for (std::size_t s = 0; s < periods.size(); ++s) {
       const double start = reference[s], period = periods[s];

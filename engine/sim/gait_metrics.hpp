@@ -14,10 +14,12 @@ struct GaitMetrics {
 };
 
 // `time` and each `stance[leg]` (1 stance, 0 swing) are sampled together; only samples at
-// time >= from count. A touch-down is a 0 -> 1 transition. The stride period is the median interval
-// between LH touch-downs; each leg's phase is the circular mean of (its touch-down - LH's)/period
-// over all strides in which it touched down.
+// time >= from count. A touch-down is a 0 -> 1 transition that ends a swing of at least
+// `min_swing` seconds (shorter unloadings are touch-down chatter, not steps; 0 counts every
+// transition). The stride period is the median interval between LH touch-downs; each leg's phase
+// is the circular mean of (its touch-down - LH's)/period over all strides in which it touched down.
 GaitMetrics gait_metrics(const std::vector<double>& time,
-                         const std::array<std::vector<double>, 4>& stance, double from);
+                         const std::array<std::vector<double>, 4>& stance, double from,
+                         double min_swing = 0.0);
 
 }  // namespace felis::sim

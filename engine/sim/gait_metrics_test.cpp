@@ -51,5 +51,32 @@ TEST(GaitMetrics, StandingHasNoStrides) {
   for (double d : m.duty_factor) EXPECT_EQ(d, 1.0);
 }
 
+// The synthetic walk with 5 ms dropouts in the middle of every stance (touch-down chatter).
+TEST(GaitMetrics, ChatterIsNotAStrideWithMinSwing) {
+  std::vector<double> t;
+  std::array<std::vector<double>, 4> stance;
+  const std::array<double, 4> lag{0.25, 0.75, 0.0, 0.5};
+  for (int i = 0; i <= 8000; ++i) {
+    const double time = i * 0.001;
+    t.push_back(time);
+    for (int leg = 0; leg < 4; ++leg) {
+      const double phase = std::fmod(time / 0.8 - lag[leg] + 10.0, 1.0);
+      const bool dropout = phase > 0.3 && phase < 0.3 + 0.005 / 0.8;
+      stance[leg].push_back(phase < 0.6 && !dropout ? 1.0 : 0.0);
+    }
+  }
+  const GaitMetrics with = gait_metrics(t, stance, 0.8, 0.04);
+  EXPECT_NEAR(with.stride_frequency, 1.25, 1e-3);  // the 0.8 s period, as without chatter
+  EXPECT_NEAR(with.phase_offset[0], 0.25, 2e-3);
+  EXPECT_NEAR(with.phase_offset[1], 0.75, 2e-3);
+  EXPECT_NEAR(with.phase_offset[3], 0.5, 2e-3);
+  // LH touches down at 0.8 k s, k = 1..10: 9 strides.
+  EXPECT_EQ(with.strides, 9);
+  // Counting every 0 -> 1 transition adds the 9 dropouts ends at 0.8 k + 0.245 s (k = 1..9):
+  // 19 touch-downs, 18 intervals.
+  const GaitMetrics without = gait_metrics(t, stance, 0.8, 0.0);
+  EXPECT_EQ(without.strides, 18);
+}
+
 }  // namespace
 }  // namespace felis::sim
