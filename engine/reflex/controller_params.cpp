@@ -240,6 +240,19 @@ void validate(const ControllerParams& params) {
   if (params.force_delay < 0.0 || params.length_delay < 0.0) {
     throw std::invalid_argument("neural delays must not be negative");
   }
+  if (params.swing_onset_delay < 0.0) {
+    throw std::invalid_argument("swing_onset_delay must not be negative");
+  }
+  // Negative stretch or velocity gains of the support reflexes would push a stretched muscle to
+  // relax and an accelerating joint to speed up: refuse them rather than run a runaway.
+  for (double gain : {params.G_stance_L, params.G_stance_V, params.G_stance_Lp, params.G_stance_Vp,
+                      params.G_swing_L, params.G_swing_V}) {
+    if (gain < 0.0) {
+      throw std::invalid_argument(
+          "the postural reflex gains G_stance_L/V, G_stance_Lp/Vp, G_swing_L/V must not be "
+          "negative");
+    }
+  }
 }
 
 }  // namespace felis::reflex

@@ -108,6 +108,12 @@ TEST(Validate, RejectsUnusableValues) {
   p = ControllerParams{};
   p.G_VA_Y = std::nan("");
   EXPECT_THROW(validate(p), std::invalid_argument);
+  p = ControllerParams{};
+  p.swing_onset_delay = -0.1;
+  EXPECT_THROW(validate(p), std::invalid_argument);
+  p = ControllerParams{};
+  p.G_stance_V = -1.0;  // a negative velocity gain would make the reflex an accelerator
+  EXPECT_THROW(validate(p), std::invalid_argument);
 }
 
 // configs/params/paper.yaml must list every parameter and option, and its values must be the
