@@ -16,6 +16,36 @@ std::array<DelayLine, N> make_delays(double delay_seconds, double dt) {
   return lines;
 }
 
+// One leg's view of the (delayed) afferents: its own and the other legs' forces, its muscles'
+// lengths, forces and velocities, its PF outputs and the torso attitude as it lowers this leg.
+template <class LimbInputs>
+void fill_limb_inputs(LimbInputs& in, int leg, const std::array<double, kNumLegs>& force,
+                      const std::array<double, kNumMuscles>& length,
+                      const std::array<double, kNumMuscles>& own_force,
+                      const std::array<double, kNumMuscles>& velocity, const ReflexInputs& inputs) {
+  const NeighbourLegs other = neighbour_legs(leg);
+  in.F_leg = force[leg];
+  in.F_A = force[other.A];
+  in.F_B = force[other.B];
+  in.F_C = force[other.C];
+  const int first = first_muscle(leg);
+  for (std::size_t m = 0; m < in.fibre_length.size(); ++m) {
+    in.fibre_length[m] = length[first + m];
+    in.optimal_length[m] = inputs.optimal_length[first + m];
+    in.own_force[m] = own_force[first + m];
+    in.fibre_velocity[m] = velocity[first + m];
+  }
+  in.Y = inputs.Y[leg];
+  // Left legs (LF, LH) drop with negative roll, right legs with positive roll; the forelimbs with
+  // positive pitch (nose down), the hindlimbs with negative.
+  const double side_sign = (leg == kLF || leg == kLH) ? -1.0 : 1.0;
+  const double girdle_sign = is_forelimb(leg) ? 1.0 : -1.0;
+  in.side_drop = side_sign * inputs.torso_roll;
+  in.side_drop_rate = side_sign * inputs.torso_roll_rate;
+  in.girdle_drop = girdle_sign * inputs.torso_pitch;
+  in.girdle_drop_rate = girdle_sign * inputs.torso_pitch_rate;
+}
+
 }  // namespace
 
 ReflexController::ReflexController(const ControllerParams& params, double body_weight_newton,
@@ -57,48 +87,16 @@ std::array<double, kNumMuscles> ReflexController::step(const ReflexInputs& input
 
   std::array<double, kNumMuscles> stimulation{};
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const NeighbourLegs other = neighbour_legs(leg);
     const int first = first_muscle(leg);
-    // Left legs (LF, LH) drop with negative roll, right legs with positive roll.
-    const double side_sign = (leg == kLF || leg == kLH) ? -1.0 : 1.0;
-    const double girdle_sign = is_forelimb(leg) ? 1.0 : -1.0;
     if (is_forelimb(leg)) {
       ForelimbInputs in;
-      in.F_leg = force[leg];
-      in.F_A = force[other.A];
-      in.F_B = force[other.B];
-      in.F_C = force[other.C];
-      for (int m = 0; m < kForelimbMuscles; ++m) {
-        in.fibre_length[m] = length[first + m];
-        in.optimal_length[m] = inputs.optimal_length[first + m];
-        in.own_force[m] = own_force[first + m];
-        in.fibre_velocity[m] = velocity[first + m];
-      }
-      in.Y = inputs.Y[leg];
-      in.side_drop = side_sign * inputs.torso_roll;
-      in.side_drop_rate = side_sign * inputs.torso_roll_rate;
-      in.girdle_drop = girdle_sign * inputs.torso_pitch;
-      in.girdle_drop_rate = girdle_sign * inputs.torso_pitch_rate;
+      fill_limb_inputs(in, leg, force, length, own_force, velocity, inputs);
       const auto s = inputs.stance[leg] ? forelimb_stance_stimulation(in, params_)
                                         : forelimb_swing_stimulation(in, params_);
       for (int m = 0; m < kForelimbMuscles; ++m) stimulation[first + m] = s[m];
     } else {
       HindlimbInputs in;
-      in.F_leg = force[leg];
-      in.F_A = force[other.A];
-      in.F_B = force[other.B];
-      in.F_C = force[other.C];
-      for (int m = 0; m < kHindlimbMuscles; ++m) {
-        in.fibre_length[m] = length[first + m];
-        in.optimal_length[m] = inputs.optimal_length[first + m];
-        in.own_force[m] = own_force[first + m];
-        in.fibre_velocity[m] = velocity[first + m];
-      }
-      in.Y = inputs.Y[leg];
-      in.side_drop = side_sign * inputs.torso_roll;
-      in.side_drop_rate = side_sign * inputs.torso_roll_rate;
-      in.girdle_drop = girdle_sign * inputs.torso_pitch;
-      in.girdle_drop_rate = girdle_sign * inputs.torso_pitch_rate;
+      fill_limb_inputs(in, leg, force, length, own_force, velocity, inputs);
       const auto s = inputs.stance[leg] ? hindlimb_stance_stimulation(in, params_)
                                         : hindlimb_swing_stimulation(in, params_);
       for (int m = 0; m < kHindlimbMuscles; ++m) stimulation[first + m] = s[m];

@@ -34,6 +34,16 @@ HindlimbInputs hind_inputs() {
   return in;
 }
 
+// All four legs in stance, every fibre at its optimal length (no stretch), F_max as given [N].
+ReflexInputs standing_inputs(double max_force) {
+  ReflexInputs in;
+  in.stance = {true, true, true, true};
+  in.fibre_length.fill(0.03);
+  in.optimal_length.fill(0.03);
+  in.max_force.fill(max_force);
+  return in;
+}
+
 TEST(SupportFeedback, ZeroGainsKeepThePrintedLaws) {
   const ControllerParams p = quiet_params();
   const auto s = hindlimb_stance_stimulation(hind_inputs(), p);
@@ -83,11 +93,7 @@ TEST(SupportFeedback, ControllerRoutesRollToTheLowSide) {
   ControllerParams p = quiet_params();
   p.G_tilt_roll = 2.0;
   p.G_tilt_pitch = 1.0;
-  ReflexInputs in;
-  in.stance = {true, true, true, true};
-  in.fibre_length.fill(0.03);
-  in.optimal_length.fill(0.03);
-  in.max_force.fill(100.0);
+  ReflexInputs in = standing_inputs(100.0);
   in.torso_roll = 0.1;    // + lowers the right side
   in.torso_pitch = 0.05;  // + lowers the nose
   ReflexController reflex(p, 40.0, 0.001);
@@ -103,11 +109,7 @@ TEST(SupportFeedback, OwnForceIsNormalisedByMaxForceAndDelayed) {
   ControllerParams p = quiet_params();
   p.G_VA_Fplus = 1.0;
   p.force_delay = 0.002;  // two samples at 1 ms
-  ReflexInputs in;
-  in.stance = {true, true, true, true};
-  in.fibre_length.fill(0.03);
-  in.optimal_length.fill(0.03);
-  in.max_force.fill(200.0);
+  ReflexInputs in = standing_inputs(200.0);
   ReflexController reflex(p, 40.0, 0.001);
   const int va = flat_muscle_index(kLH, hind::VA);
   EXPECT_NEAR(reflex.step(in)[va], 0.1, kTol);  // no force yet
@@ -190,11 +192,7 @@ TEST(SupportFeedback, ControllerRoutesAttitudeRatesLikeTheAngles) {
   ControllerParams p = quiet_params();
   p.G_tilt_roll_rate = 0.5;
   p.G_tilt_pitch_rate = 0.2;
-  ReflexInputs in;
-  in.stance = {true, true, true, true};
-  in.fibre_length.fill(0.03);
-  in.optimal_length.fill(0.03);
-  in.max_force.fill(100.0);
+  ReflexInputs in = standing_inputs(100.0);
   in.torso_roll_rate = 0.4;    // rad/s, right side going down
   in.torso_pitch_rate = -0.5;  // rad/s, nose going up
   ReflexController reflex(p, 40.0, 0.001);

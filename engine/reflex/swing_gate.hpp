@@ -8,10 +8,14 @@
 #pragma once
 
 #include <array>
+#include <limits>
 
 #include "engine/reflex/controller_params.hpp"
 
 namespace felis::reflex {
+
+// The time a caller without a clock passes: later than any swing_onset_delay.
+constexpr double kNoTime = std::numeric_limits<double>::infinity();
 
 class SwingGate {
  public:
@@ -20,7 +24,7 @@ class SwingGate {
   // One sample at time t [s]: the leg's foot load flag (stance detector) and RG output
   // (y_f - y_e). Returns true when the leg runs its stance law. Before swing_onset_delay no
   // crossing starts a swing.
-  bool update(bool loaded, double rg_output, double t = 1e300);
+  bool update(bool loaded, double rg_output, double t = kNoTime);
   bool stance_law() const { return !in_swing_; }
   // Back to the start: stance law, no RG crossing seen yet.
   void reset();
@@ -39,7 +43,7 @@ class LegSwingGates {
  public:
   explicit LegSwingGates(const ControllerParams& params);
   const std::array<bool, 4>& update(const std::array<bool, 4>& loaded,
-                                    const std::array<double, 4>& rg_output, double t = 1e300);
+                                    const std::array<double, 4>& rg_output, double t = kNoTime);
   const std::array<bool, 4>& stance_law() const { return stance_law_; }
   void reset();
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace felis::sim {
 namespace {
@@ -11,7 +12,7 @@ constexpr int kReferenceLeg = 2;  // LH
 std::vector<double> touchdowns(const std::vector<double>& time, const std::vector<double>& stance,
                                double from, double min_swing) {
   std::vector<double> out;
-  double lift_off = -1e300;  // time of the latest stance -> swing transition
+  double lift_off = -std::numeric_limits<double>::infinity();  // latest stance -> swing
   for (std::size_t i = 1; i < time.size(); ++i) {
     if (stance[i - 1] >= 0.5 && stance[i] < 0.5) lift_off = time[i];
     const bool touch_down = stance[i - 1] < 0.5 && stance[i] >= 0.5;
