@@ -21,6 +21,8 @@ body::LegSpec read_limb(MapReader limb, bool forelimb) {
   leg.forelimb = forelimb;
   leg.attachment = limb.numbers<3>("attachment");
   leg.foot_radius = limb.number_in("foot_radius", 0.008, Range::above(0.0));
+  leg.foot_width = limb.number_in("foot_width", 0.0, Range::closed(0.0, 0.1));
+  leg.splay = radians(limb.number_in("splay_deg", 0.0, Range::closed(0.0, 30.0)));
   MapReader segments = limb.map("segments");
   MapReader joints = limb.map("joints");
   for (int k = 0; k < 3; ++k) {

@@ -23,6 +23,18 @@ constexpr double kTouchDistance = 1e-3;
 btVector3 to_bt(const Vec3& v) { return btVector3(v[0], v[1], v[2]); }
 Vec3 from_bt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 
+// The pad lies across the leg when it is wider than its sphere (LegSpec::foot_width).
+bool wide_pad(const LegSpec& leg) { return leg.foot_width > 2.0 * leg.foot_radius; }
+
+// Orientation of a wide pad in its segment's frame: the capsule's z axis along the torso's y axis,
+// which the splay tilts by -side x splay about x in the leg's frame. On a splayed leg the foot's
+// pitch then turns the pad about the vertical by about sin(splay) sin(pitch) (4 degrees at the
+// reference posture) and tilts it by well under a degree: the pad stays level.
+btQuaternion pad_rotation(const LegSpec& leg) {
+  const double side = leg.attachment[1] >= 0.0 ? 1.0 : -1.0;
+  return btQuaternion(btVector3(1, 0, 0), -0.5 * SIMD_PI - side * leg.splay);
+}
+
 // Solid cylinder of the capsule's length and radius: a close, simple inertia for a limb segment.
 btVector3 segment_inertia(const SegmentSpec& s) {
   const double transverse = s.mass * (3.0 * s.radius * s.radius + s.length * s.length) / 12.0;
@@ -148,9 +160,15 @@ struct CatBody::Impl {
         const int parent = k == 0 ? -1 : link - 1;
         const btVector3 parent_com_to_pivot =
             k == 0 ? to_bt(spec.attachment) : btVector3(0, 0, -0.5 * spec.segments[k - 1].length);
-        multibody->setupRevolute(link, seg.mass, segment_inertia(seg), parent,
-                                 btQuaternion::getIdentity(), btVector3(0, 1, 0),
-                                 parent_com_to_pivot, btVector3(0, 0, -0.5 * seg.length),
+        // The first segment carries the splay (a fixed roll of the leg's frame); the distal
+        // segments inherit it, so every hinge axis of the leg is tilted the same way.
+        const double side = spec.attachment[1] >= 0.0 ? 1.0 : -1.0;
+        const btQuaternion parent_to_this =
+            k == 0 ? btQuaternion(btVector3(1, 0, 0), -side * spec.splay)
+                   : btQuaternion::getIdentity();
+        multibody->setupRevolute(link, seg.mass, segment_inertia(seg), parent, parent_to_this,
+                                 btVector3(0, 1, 0), parent_com_to_pivot,
+                                 btVector3(0, 0, -0.5 * seg.length),
                                  /*disableParentCollision=*/true);
         multibody->setJointPos(link, spec.joints[k].reference);
       }
@@ -168,6 +186,7 @@ struct CatBody::Impl {
     base.setIdentity();
     base.setOrigin(btVector3(0, 0, reference_height + world.drop_height));
     multibody->setBaseWorldTransform(base);
+    multibody->setBaseVel(to_bt(world.start_velocity));
     dynamics.addMultiBody(multibody.get(), kBodyGroup, kGroundGroup);
 
     add_collider(-1, keep(new btBoxShape(0.5 * to_bt(torso.size))));
@@ -180,7 +199,7 @@ struct CatBody::Impl {
         // wider than the capsule lies inside the capsule's end cap, so the union is the capsule
         // itself: then the capsule alone is the collider (the same surface, one contact manifold
         // instead of a compound's two; docs/performance.md).
-        const bool pad_inside_capsule = spec.foot_radius <= seg.radius;
+        const bool pad_inside_capsule = spec.foot_radius <= seg.radius && !wide_pad(spec);
         if (k < kJointsPerLeg - 1 || pad_inside_capsule) {
           add_collider(kJointsPerLeg * leg + k, capsule);
           continue;
@@ -191,7 +210,13 @@ struct CatBody::Impl {
         t.setIdentity();
         foot->addChildShape(t, capsule);
         t.setOrigin(btVector3(0, 0, -0.5 * seg.length));
-        foot->addChildShape(t, keep(new btSphereShape(spec.foot_radius)));
+        if (wide_pad(spec)) {
+          t.setRotation(pad_rotation(spec));
+          foot->addChildShape(t, keep(new btCapsuleShapeZ(
+                                     spec.foot_radius, spec.foot_width - 2.0 * spec.foot_radius)));
+        } else {
+          foot->addChildShape(t, keep(new btSphereShape(spec.foot_radius)));
+        }
         add_collider(kJointsPerLeg * leg + k, foot);
       }
     }
@@ -316,10 +341,17 @@ struct CatBody::Impl {
         const btTransform& t = multibody->getLink(link).m_collider->getWorldTransform();
         out.shapes.push_back(pose(t, ShapeKind::capsule, {seg.radius, seg.length, 0}, 1 + link));
         if (k == kJointsPerLeg - 1) {
+          const LegSpec& spec = model.legs[leg];
           btTransform pad = t;
           pad.setOrigin(t * btVector3(0, 0, -0.5 * seg.length));
-          out.shapes.push_back(
-              pose(pad, ShapeKind::sphere, {model.legs[leg].foot_radius, 0, 0}, 13 + leg));
+          if (wide_pad(spec)) {
+            pad.setRotation(t.getRotation() * pad_rotation(spec));
+            out.shapes.push_back(
+                pose(pad, ShapeKind::capsule,
+                     {spec.foot_radius, spec.foot_width - 2.0 * spec.foot_radius, 0}, 13 + leg));
+          } else {
+            out.shapes.push_back(pose(pad, ShapeKind::sphere, {spec.foot_radius, 0, 0}, 13 + leg));
+          }
         }
       }
     return out;

@@ -134,5 +134,100 @@ TEST(CatBody, KneeAnkleCouplingTorqueActsOnBoth) {
   EXPECT_NEAR(body.passive_torques()[3 * LF + 1], 0.0, 1e-12);
 }
 
+// A splayed leg: the foot pad lies outside the hip/shoulder by sin(splay) x the leg's drop, on the
+// outer side of each leg, and the torso stands lower by the factor cos(splay) on that drop. The
+// expected positions are computed here from the segment lengths, not by distal_offset.
+TEST(CatBody, SplayTiltsEachLegOutward) {
+  ModelSpec model = test_cat();
+  const double splay = deg(12);
+  for (LegSpec& leg : model.legs) leg.splay = splay;
+  WorldSpec world;
+  world.gravity = 0.0;
+  CatBody body(model, world);
+  const BodyState st = body.state();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const LegSpec& spec = model.legs[leg];
+    // Drop of the planar chain in the leg's plane: sum of L cos(absolute angle).
+    const double a0 = spec.joints[0].reference, a1 = a0 + spec.joints[1].reference,
+                 a2 = a1 + spec.joints[2].reference;
+    const double drop = spec.segments[0].length * std::cos(a0) +
+                        spec.segments[1].length * std::cos(a1) +
+                        spec.segments[2].length * std::cos(a2);
+    const double forward =
+        -(spec.segments[0].length * std::sin(a0) + spec.segments[1].length * std::sin(a1) +
+          spec.segments[2].length * std::sin(a2));
+    const double side = leg == LF || leg == LH ? 1.0 : -1.0;
+    const ShapePose* pad = nullptr;
+    for (const ShapePose& s : st.shapes)
+      if (s.part == 13 + leg) pad = &s;
+    ASSERT_NE(pad, nullptr);
+    const Vec3& torso = body.sensors().torso_position;
+    EXPECT_NEAR(pad->position[0] - torso[0], spec.attachment[0] + forward, 1e-9) << leg;
+    EXPECT_NEAR(pad->position[1] - torso[1], spec.attachment[1] + side * std::sin(splay) * drop,
+                1e-9)
+        << leg;
+    EXPECT_NEAR(pad->position[2] - torso[2], spec.attachment[2] - std::cos(splay) * drop, 1e-9)
+        << leg;
+  }
+  // The foot capsule's end cap (0.009) touches the ground in the reference posture.
+  double lowest = 1e9;
+  for (const ShapePose& s : st.shapes)
+    if (s.part >= 13) lowest = std::min(lowest, s.position[2] - 0.009);
+  EXPECT_NEAR(lowest, 0.0, 1e-9);
+}
+
+// A start velocity is the torso's at t = 0; without gravity or contact the body coasts (Newton's
+// first law), its legs unmoved.
+TEST(CatBody, StartVelocityCoasts) {
+  WorldSpec world;
+  world.gravity = 0.0;
+  world.drop_height = 0.5;
+  world.start_velocity = {0.1, -0.2, 0.05};
+  CatBody body(test_cat(), world);
+  const Vec3 p0 = body.sensors().torso_position;
+  for (int i = 0; i < 100; ++i) body.step();
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(body.sensors().torso_velocity[i], world.start_velocity[i], 1e-9);
+    EXPECT_NEAR(body.sensors().torso_position[i] - p0[i], world.start_velocity[i] * 0.1, 1e-9);
+  }
+}
+
+// A wide pad lies across the leg: a level capsule across the torso even on a splayed leg, centred
+// where the sphere pad would be, and its underside touches the ground in the reference posture.
+TEST(CatBody, WidePadLiesAcrossTheLeg) {
+  ModelSpec model = test_cat();
+  for (LegSpec& leg : model.legs) {
+    leg.splay = deg(12);
+    leg.foot_width = 0.03;
+  }
+  ModelSpec narrow = model;
+  for (LegSpec& leg : narrow.legs) leg.foot_width = 0.0;
+  WorldSpec world;
+  world.gravity = 0.0;
+  const BodyState wide_state = CatBody(model, world).state();
+  const BodyState narrow_state = CatBody(narrow, world).state();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    auto part = [&](const BodyState& st) {
+      for (const ShapePose& s : st.shapes)
+        if (s.part == 13 + leg) return s;
+      return ShapePose{};
+    };
+    const ShapePose pad = part(wide_state), sphere = part(narrow_state);
+    ASSERT_EQ(pad.kind, ShapeKind::capsule);
+    EXPECT_NEAR(pad.size[1], 0.03 - 2 * 0.008, 1e-12);  // between the cap centres
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(pad.position[i], sphere.position[i], 1e-9);
+    // Image of the local z axis: (2(xz+wy), 2(yz-wx), 1-2(x^2+y^2)).
+    const double x = pad.orientation[0], y = pad.orientation[1], z = pad.orientation[2],
+                 w = pad.orientation[3];
+    const double axis_y = 2 * (y * z - w * x), axis_z = 1 - 2 * (x * x + y * y);
+    // Level to within a degree; across the leg to within 5 degrees (the splayed leg's foot pitch
+    // turns the pad about the vertical by sin(splay) sin(pitch), 4 degrees here).
+    EXPECT_LT(std::abs(axis_z), std::sin(deg(1))) << leg;
+    EXPECT_GT(std::abs(axis_y), std::cos(deg(5))) << leg;
+    // The pad's underside (centre - radius, the capsule being level) is not below the ground.
+    EXPECT_GE(pad.position[2] - 0.008, -1e-9) << leg;
+  }
+}
+
 }  // namespace
 }  // namespace felis::body

@@ -12,14 +12,19 @@ double ModelSpec::total_mass() const {
 }
 
 Vec3 distal_offset(const LegSpec& leg, const std::array<double, 3>& joint_angles) {
-  // Planar chain in the x-z plane: a segment at absolute angle a points along (-sin a, 0, -cos a).
-  Vec3 p = leg.attachment;
-  double absolute = 0.0;
+  // Planar chain in the leg's plane: a segment at absolute angle a points along (-sin a, -cos a)
+  // in (forward, down-the-plane); the plane is tilted outward by the splay about x.
+  double forward = 0.0, drop = 0.0, absolute = 0.0;
   for (int k = 0; k < 3; ++k) {
     absolute += joint_angles[k];
-    p[0] -= leg.segments[k].length * std::sin(absolute);
-    p[2] -= leg.segments[k].length * std::cos(absolute);
+    forward -= leg.segments[k].length * std::sin(absolute);
+    drop += leg.segments[k].length * std::cos(absolute);
   }
+  const double side = leg.attachment[1] >= 0.0 ? 1.0 : -1.0;
+  Vec3 p = leg.attachment;
+  p[0] += forward;
+  p[1] += side * std::sin(leg.splay) * drop;
+  p[2] -= std::cos(leg.splay) * drop;
   return p;
 }
 

@@ -45,6 +45,13 @@ struct LegSpec {
   std::array<SegmentSpec, 3> segments;
   std::array<JointSpec, 3> joints;  // joints[k] is the proximal hinge of segments[k]
   double foot_radius = 0.01;        // m, sphere at the distal end of the last segment (contact pad)
+  // m, side-to-side width of the pad: above 2 foot_radius the pad is a capsule of that overall
+  // length lying across the leg (parallel to the torso's y axis); otherwise the sphere.
+  double foot_width = 0.0;
+  // rad, outward tilt of the leg's plane (and its hinge axes) about the torso's x axis: the foot
+  // lies sin(splay) x (its drop) outside the proximal joint. The side is the sign of attachment y
+  // (left legs y >= 0). 0 = the sagittal leg of the paper.
+  double splay = 0.0;
 };
 
 // Passive knee–ankle compliance of each hindlimb (paper III-A, "pantograph-like"): a torsional
@@ -79,7 +86,8 @@ struct WorldSpec {
   int solver_iterations = 10;   // Bullet constraint solver iterations
   double linear_damping = 0.0;  // Bullet multibody base damping (Bullet's default is 0.04)
   double angular_damping = 0.0;
-  double drop_height = 0.0;  // m, start this far above the reference standing height
+  double drop_height = 0.0;            // m, start this far above the reference standing height
+  Vec3 start_velocity{0.0, 0.0, 0.0};  // m/s, torso velocity at t = 0 (a push; world frame)
 };
 
 // Index helpers for the fixed layout: 4 legs x 3 joints, joint index = 3 * leg + k.
