@@ -36,6 +36,8 @@ void read_cpg(MapReader cpg, ScenarioSpec& spec) {
   }
   r.rhythm.feedback_gain = in.feedback_gain;
   r.body_weight = spec.episode.model.total_mass() * spec.episode.world.gravity;
+  spec.episode.target_phase = neural::gait_phase_lags(*neural::gait_from_name(in.gait));
+  spec.episode.has_target_phase = true;
 }
 
 void read_controller(MapReader c, ScenarioSpec& spec) {
@@ -96,6 +98,7 @@ void read_fitness(MapReader f, sim::EpisodeSpec& ep) {
   o.fall_gain = f.number_in("fall_gain", o.fall_gain, Range::at_least(0));
   o.scale_desired_distance = f.boolean("scale_desired_distance", o.scale_desired_distance);
   ep.desired_distance = f.number_in("desired_distance", ep.desired_distance, Range::at_least(0));
+  o.phase_gain = f.number_in("phase_gain", o.phase_gain, Range::at_least(0));
 }
 
 void read_output(MapReader o, OutputSpec& out) {
@@ -162,6 +165,11 @@ ScenarioSpec load_scenario(const std::filesystem::path& file,
 
   MapReader start = root.optional_map("start");
   ep.world.drop_height = start.number_in("drop_height", 0.0, Range::closed(0.0, 1.0));
+  if (start.has("velocity")) {
+    ep.world.start_velocity = start.numbers<3>("velocity");
+    for (double v : ep.world.start_velocity)
+      if (!(std::abs(v) <= 5.0)) start.fail("velocity", "expected [vx, vy, vz] within +-5 m/s");
+  }
 
   read_controller(root.map("controller"), spec);
   read_fitness(root.optional_map("fitness"), ep);

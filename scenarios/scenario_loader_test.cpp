@@ -134,6 +134,39 @@ TEST_F(ScenarioFiles, FitnessOptionsAreRead) {
   EXPECT_DOUBLE_EQ(s.episode.fitness.distance_penalty_gain, 2.0e4);
 }
 
+// A reflex scenario's footfall target is its CPG pattern's phases; phase_gain defaults to 0 (the
+// paper's F1).
+TEST_F(ScenarioFiles, PhaseTargetComesFromTheCpgPattern) {
+  const std::string params = (fs::path(FELIS_SOURCE_DIR) / "configs/params/paper.yaml").string();
+  const std::string reflex = "name: t\nmodel: " + model_path() +
+                             "\nduration: 2\ncontroller:\n  type: reflex\n  params: " + params +
+                             "\n  cpg: {gait: trot, period: 0.6}\n";
+  const ScenarioSpec plain = load_scenario(write("trot.yaml", reflex));
+  EXPECT_TRUE(plain.episode.has_target_phase);
+  EXPECT_DOUBLE_EQ(plain.episode.fitness.phase_gain, 0.0);
+  // Trot: LF and RH half a cycle after LH, RF with it.
+  EXPECT_DOUBLE_EQ(plain.episode.target_phase[0], 0.5);
+  EXPECT_DOUBLE_EQ(plain.episode.target_phase[1], 0.0);
+  EXPECT_DOUBLE_EQ(plain.episode.target_phase[3], 0.5);
+  const ScenarioSpec gained =
+      load_scenario(write("trot_gain.yaml", reflex + "fitness: {phase_gain: 300}\n"));
+  EXPECT_DOUBLE_EQ(gained.episode.fitness.phase_gain, 300.0);
+  expect_error(write("trot_neg.yaml", reflex + "fitness: {phase_gain: -1}\n"), 8, 23, "phase_gain");
+  // A posture controller has no pattern.
+  EXPECT_FALSE(load_scenario(write("p.yaml", scenario("duration: 2"))).episode.has_target_phase);
+}
+
+TEST_F(ScenarioFiles, StartVelocityIsReadAndBounded) {
+  const ScenarioSpec s =
+      load_scenario(write("push.yaml", scenario("duration: 2\nstart: {velocity: [0, 0.1, 0]}")));
+  EXPECT_DOUBLE_EQ(s.episode.world.start_velocity[1], 0.1);
+  EXPECT_DOUBLE_EQ(
+      load_scenario(write("still.yaml", scenario("duration: 2"))).episode.world.start_velocity[0],
+      0.0);
+  expect_error(write("fast.yaml", scenario("duration: 2\nstart: {velocity: [9, 0, 0]}")), 4, 19,
+               "within +-5 m/s");
+}
+
 TEST_F(ScenarioFiles, SetOfAMisspeltKeyIsRejected) {
   const fs::path f = write("settypo.yaml", scenario("duration: 2"));
   EXPECT_THROW(load_scenario(f, {"duraton=7"}), config::ConfigError);

@@ -32,6 +32,7 @@ std::string format_summary(const std::string& scenario_name, const sim::Summary&
   line("f_fall", num(s.fitness.f_fall));
   line("f_dis", num(s.fitness.f_dis));
   line("f_osc", num(s.fitness.f_osc));
+  if (s.has_f_phase) line("f_phase", num(s.fitness.f_phase));
   line("F1", num(s.fitness.F1));
   line("F2", num(s.fitness.F2));
   for (const auto& [key, value] : extras.entries) line(key, value);

@@ -151,3 +151,4 @@ options:
   shared_table_rows: tied                # one parameter per two-symbol Table I row (tied | independent)
   stance_threshold_unit: body_weight     # unit of stance_F_on / stance_F_off (body_weight | newton)
   swing_onset: load                      # what ends stance: the foot unloading, as printed, or also the RG flexor burst (load | cpg)
+  swing_end: touchdown                   # what ends a CPG-started swing: touch-down, or also the end of the RG flexor burst (touchdown | burst)

@@ -198,6 +198,9 @@ std::vector<NamedOption> controller_option_table(ControllerParams& params) {
       make_option("swing_onset", &o.swing_onset,
                   {{"load", SwingOnset::load}, {"cpg", SwingOnset::cpg}},
                   "what ends stance: the foot unloading (printed) or also the RG flexor burst"),
+      make_option("swing_end", &o.swing_end,
+                  {{"touchdown", SwingEnd::touchdown}, {"burst", SwingEnd::burst}},
+                  "what ends a CPG-started swing: touch-down, or also the RG flexor burst ending"),
   };
 }
 

@@ -95,6 +95,12 @@ enum class SwingOnset {
          // the text of III-B: "the swing transition is initiated in the late stance phase ...
          // triggered by a signal from CPG"
 };
+// What ends a CPG-started swing (options.swing_onset = cpg only).
+enum class SwingEnd {
+  touchdown,  // the foot loaded again once the RG output is back below swing_onset_rg
+  burst,      // also the RG flexor burst ending (output back below swing_onset_rg), loaded or not:
+              // the stance law's extensors then bring the foot down (the RG extensor phase)
+};
 
 struct InterpretationOptions {
   StretchForceCombination stretch_force_combination = StretchForceCombination::product;
@@ -117,6 +123,7 @@ struct InterpretationOptions {
   SharedTableRows shared_table_rows = SharedTableRows::tied;
   ThresholdUnit stance_threshold_unit = ThresholdUnit::body_weight;
   SwingOnset swing_onset = SwingOnset::load;
+  SwingEnd swing_end = SwingEnd::touchdown;
 };
 
 // All doubles come first and `options` last: the parameter-table test relies on that layout.

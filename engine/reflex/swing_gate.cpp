@@ -4,6 +4,7 @@ namespace felis::reflex {
 
 SwingGate::SwingGate(const ControllerParams& params)
     : onset_(params.options.swing_onset),
+      end_(params.options.swing_end),
       threshold_(params.swing_onset_rg),
       delay_(params.swing_onset_delay) {}
 
@@ -14,7 +15,8 @@ bool SwingGate::update(bool loaded, double rg_output, double t) {
   }
   const bool above = rg_output > threshold_;
   if (!in_swing_ && started_ && above && !above_ && t >= delay_) in_swing_ = true;  // burst begins
-  if (in_swing_ && loaded && !above) in_swing_ = false;  // touch-down after it
+  const bool burst_over = end_ == SwingEnd::burst || loaded;  // touch-down, or the burst's end
+  if (in_swing_ && burst_over && !above) in_swing_ = false;
   above_ = above;
   started_ = true;
   return !in_swing_;

@@ -4,6 +4,8 @@
 //   cpg:  swing starts when the RG output rises through swing_onset_rg (the flexor burst begins)
 //         and ends at the first sample with the foot loaded once the output is back below it.
 //         A foot that bounces off the ground during the RG's stance phase keeps the stance law.
+//         With swing_end = burst the swing also ends, loaded or not, once the output is back below
+//         swing_onset_rg: the swing law runs for the flexor burst only.
 // Deterministic, no timing of its own: one update per control sample.
 #pragma once
 
@@ -31,6 +33,7 @@ class SwingGate {
 
  private:
   SwingOnset onset_;
+  SwingEnd end_;
   double threshold_;
   double delay_;
   bool in_swing_ = false;

@@ -70,5 +70,26 @@ TEST(SwingGate, NoCpgOnsetBeforeTheDelay) {
   EXPECT_FALSE(gate.update(true, 0.4, 0.6));  // the next one after it starts a swing
 }
 
+// swing_end: burst ends the swing law with the RG flexor burst, even with the foot still in the
+// air; touchdown (the default) keeps it until the foot is loaded.
+TEST(SwingGate, BurstEndEndsTheSwingInTheAir) {
+  ControllerParams p = cpg_params(0.3);
+  p.options.swing_end = SwingEnd::burst;
+  SwingGate burst{p};
+  SwingGate touchdown{cpg_params(0.3)};
+  for (SwingGate* gate : {&burst, &touchdown}) {
+    EXPECT_TRUE(gate->update(true, 0.0));
+    EXPECT_FALSE(gate->update(true, 0.4));   // burst begins: swing
+    EXPECT_FALSE(gate->update(false, 0.5));  // lifted
+    EXPECT_FALSE(gate->update(true, 0.35));  // early touch-down inside the burst: still swing
+    EXPECT_FALSE(gate->update(false, 0.32));
+  }
+  EXPECT_TRUE(burst.update(false, 0.2));       // burst over, foot in the air: stance law
+  EXPECT_FALSE(touchdown.update(false, 0.2));  // waits for the foot
+  EXPECT_TRUE(touchdown.update(true, 0.1));
+  EXPECT_TRUE(burst.update(true, 0.1));
+  EXPECT_FALSE(burst.update(true, 0.31));  // next burst
+}
+
 }  // namespace
 }  // namespace felis::reflex

@@ -179,6 +179,11 @@ EpisodeResult run_episode(const EpisodeSpec& spec, Controller& controller,
     for (auto& st : stance_series) st.pop_back();
   }
   sum.gait = gait_metrics(time, stance_series, spec.measure_from, spec.min_swing);
+  if (spec.has_target_phase) {
+    sum.has_f_phase = true;
+    sum.fitness.f_phase = footfall_phase_error(sum.gait, spec.target_phase);
+    sum.fitness.F1 += spec.fitness.phase_gain * sum.fitness.f_phase;
+  }
   return result;
 }
 

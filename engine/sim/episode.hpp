@@ -31,6 +31,10 @@ struct EpisodeSpec {
   StanceThresholds stance;
   FitnessOptions fitness;         // how eqs 28-33 are read (docs/model.md)
   double desired_distance = 3.0;  // m, d_l of eq 32 (for a 5 s episode, see FitnessOptions)
+  // Footfall phases after LH that the CPG pattern asks for (legs LF RF LH RH); the target of
+  // fitness.phase_gain. has_target_phase is false for controllers without a CPG.
+  std::array<double, 4> target_phase{};
+  bool has_target_phase = false;
 };
 
 struct Summary {
@@ -50,6 +54,7 @@ struct Summary {
   FitnessTerms fitness;                         // eqs 28-33, accumulated at every recorded sample
   double reference_height = 0.0;
   GaitMetrics gait;
+  bool has_f_phase = false;  // fitness.f_phase was measured (the episode has a CPG pattern)
   long steps = 0;
 };
 

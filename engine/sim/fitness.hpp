@@ -49,6 +49,9 @@ struct FitnessOptions {
   // (3 m in the paper's 5 s episode = 0.6 m/s); otherwise d_l = desired_distance.
   bool scale_desired_distance = false;
   double reference_duration = 5.0;  // [s]
+  // Ours, not in the paper (0 = eqs 28-33 as printed): F1 += phase_gain * f_phase, where f_phase
+  // is footfall_phase_error() against the CPG pattern's phases (docs/model.md, "Fitness").
+  double phase_gain = 0.0;  // [1/cycle]
 };
 
 struct FitnessInputs {
@@ -61,12 +64,13 @@ struct FitnessInputs {
 };
 
 struct FitnessTerms {
-  double f_stim = 0.0;  // eq 30
-  double f_fall = 0.0;  // eq 31
-  double f_dis = 0.0;   // eq 32 [m]
-  double f_osc = 0.0;   // eq 33
-  double F1 = 0.0;      // eq 28
-  double F2 = 0.0;      // eq 29
+  double f_stim = 0.0;   // eq 30
+  double f_fall = 0.0;   // eq 31
+  double f_dis = 0.0;    // eq 32 [m]
+  double f_osc = 0.0;    // eq 33
+  double f_phase = 0.0;  // ours: footfall phase error [cycles] (Summary::has_f_phase)
+  double F1 = 0.0;       // eq 28
+  double F2 = 0.0;       // eq 29
 };
 
 // d_l for an episode of t_max seconds (see FitnessOptions::scale_desired_distance).

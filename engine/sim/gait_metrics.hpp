@@ -22,4 +22,9 @@ GaitMetrics gait_metrics(const std::vector<double>& time,
                          const std::array<std::vector<double>, 4>& stance, double from,
                          double min_swing = 0.0);
 
+// How far the footfalls are from a pattern: the sum over LF, RF and RH of the circular distance
+// (cycles, each in [0, 0.5]) between the measured phase after LH and `target` (legs LF RF LH RH,
+// LH's entry unused). With no stride measured every leg counts as half a cycle off (1.5).
+double footfall_phase_error(const GaitMetrics& measured, const std::array<double, 4>& target);
+
 }  // namespace felis::sim

@@ -78,5 +78,32 @@ TEST(GaitMetrics, ChatterIsNotAStrideWithMinSwing) {
   EXPECT_EQ(without.strides, 18);
 }
 
+// Phase error against a pattern: circular distances, each at most half a cycle, summed over LF, RF
+// and RH (by hand: walk measured 0.30 / 0.95 / 0.40 against 0.25 / 0.75 / 0.5).
+TEST(FootfallPhaseError, SumsCircularDistancesOfTheThreeLegs) {
+  GaitMetrics m;
+  m.strides = 5;
+  m.phase_offset = {0.30, 0.95, 0.0, 0.40};
+  EXPECT_NEAR(footfall_phase_error(m, {0.25, 0.75, 0.0, 0.5}), 0.05 + 0.20 + 0.10, 1e-12);
+  // Across the wrap: RF at 0.97 against a trot's 0 is 0.03 off, not 0.97.
+  m.phase_offset = {0.5, 0.97, 0.0, 0.52};
+  EXPECT_NEAR(footfall_phase_error(m, {0.5, 0.0, 0.0, 0.5}), 0.03 + 0.02, 1e-12);
+  // A pace measured against a trot: both forelimbs half a cycle off.
+  m.phase_offset = {0.0, 0.5, 0.0, 0.5};
+  EXPECT_NEAR(footfall_phase_error(m, {0.5, 0.0, 0.0, 0.5}), 1.0, 1e-12);
+}
+
+TEST(FootfallPhaseError, NoStrideIsTheWorstCase) {
+  GaitMetrics m;  // standing: no stride, phases 0
+  EXPECT_DOUBLE_EQ(footfall_phase_error(m, {0.0, 0.0, 0.0, 0.0}), 1.5);
+}
+
+TEST(FootfallPhaseError, SyntheticWalkMatchesItsPattern) {
+  const GaitMetrics m = synthetic({0.25, 0.75, 0.0, 0.5}, 0.8, 0.6, 0.8);
+  EXPECT_LT(footfall_phase_error(m, {0.25, 0.75, 0.0, 0.5}), 6e-3);
+  // The same footfalls read as a trot: LF 0.25, RF 0.25 and RH 0 off.
+  EXPECT_NEAR(footfall_phase_error(m, {0.5, 0.0, 0.0, 0.5}), 0.25 + 0.25, 6e-3);
+}
+
 }  // namespace
 }  // namespace felis::sim
