@@ -139,7 +139,7 @@ options:
   ee_symbols: printed                    # eqs 18, 24 print S_0,SE and G_SF^F for EE (printed | own)
   ee_swing_offset: printed               # eq 24 (l_EE - (-l_off,EF)) = l_EE + l_off_EF (printed | minus)
   ef_swing_drive: printed                # eq 25: - G_EF^Y (1 - Y_EF) as printed (printed | excitatory)
-  swing_posture: gated                   # swing postural reflex off during the PF burst, or set point shifted by Y (gated | shifted)
+  swing_posture: gated                   # swing postural reflex off during the PF burst, or set point shifted by Y (gated | shifted | held)
   force_measure: body_weight             # F / (m g) (body_weight | newton | leg_share)
   length_measure: deviation              # l = l_CE - l_opt in m: l_off of 0.2-0.6 mm is a small stretch (deviation | absolute | normalised_deviation)
   stretch_rectification: none            # (l - l_off) signed, as printed (none | positive_part)

@@ -164,8 +164,11 @@ std::vector<NamedOption> controller_option_table(ControllerParams& params) {
                   {{"printed", EfSwingDrive::printed}, {"excitatory", EfSwingDrive::excitatory}},
                   "eq 25: - G_EF^Y (1 - Y_EF) as printed, or + G_EF^Y Y_EF"),
       make_option("swing_posture", &o.swing_posture,
-                  {{"gated", SwingPosture::gated}, {"shifted", SwingPosture::shifted}},
-                  "swing postural reflex: off during the PF burst, or its set point shifted by Y"),
+                  {{"gated", SwingPosture::gated},
+                   {"shifted", SwingPosture::shifted},
+                   {"held", SwingPosture::held}},
+                  "swing postural reflex: off during the PF burst, set point shifted by Y, or "
+                  "shifted for the whole swing"),
       make_option("force_measure", &o.force_measure,
                   {{"body_weight", ForceMeasure::body_weight},
                    {"newton", ForceMeasure::newton},

@@ -59,6 +59,8 @@ enum class EeSwingOffset {
 enum class SwingPosture {
   gated,    // (1 - max(Y_1, Y_2)) x reflex: off during the PF burst, back for landing
   shifted,  // always on, its set point shifted by lambda_m Y_m (an equilibrium-point swing)
+  held,     // always on, its set point shifted by lambda_m for the whole swing law (the RG burst
+            // with swing_end: burst), whatever Y does
 };
 // Form of the PF term of eq 25 (S_EF).
 enum class EfSwingDrive {

@@ -57,7 +57,8 @@ double swing_posture_feedback(double fibre_length, double optimal_length, double
     const double gate = 1.0 - std::max(Y[0], Y[1]);
     return gate * (p.G_swing_L * (fibre_length / optimal_length - 1.0) + velocity_term);
   }
-  return p.G_swing_L * (fibre_length / optimal_length - 1.0 - lambda * Y_m) + velocity_term;
+  const double shift = p.options.swing_posture == SwingPosture::held ? lambda : lambda * Y_m;
+  return p.G_swing_L * (fibre_length / optimal_length - 1.0 - shift) + velocity_term;
 }
 
 }  // namespace felis::reflex

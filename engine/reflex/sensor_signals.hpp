@@ -43,7 +43,8 @@ double stance_posture_feedback(double fibre_length, double optimal_length, doubl
                                bool proximal, const ControllerParams& params);
 // The swing laws' postural reflex of one muscle: with swing_posture gated,
 // (1 - max(Y_1, Y_2)) [G_swing_L (l_CE / l_opt - 1) + G_swing_V v_CE / l_opt]; with shifted,
-// G_swing_L (l_CE / l_opt - 1 - lambda Y_m) + G_swing_V v_CE / l_opt.
+// G_swing_L (l_CE / l_opt - 1 - lambda Y_m) + G_swing_V v_CE / l_opt; with held, the same with
+// Y_m = 1 (the set point stays shifted for the whole swing law).
 // Y = the leg's PF outputs, Y_m = the muscle's own PF signal, lambda its set-point shift.
 double swing_posture_feedback(double fibre_length, double optimal_length, double fibre_velocity,
                               const std::array<double, 2>& Y, double Y_m, double lambda,

@@ -182,6 +182,25 @@ TEST(SupportFeedback, ShiftedSwingPostureMovesTheSetPointWithY) {
   EXPECT_NEAR(s[hind::VA], 0.1 + 10 * 0.02, kTol);
 }
 
+// held: the set point is shifted by the whole lambda whatever Y is (here Y = 0, between PF bursts).
+TEST(SupportFeedback, HeldSwingPostureKeepsTheWholeShift) {
+  ControllerParams p = quiet_params();
+  p.G_BFA_Y = p.G_IP_Y = p.G_VA_Y = p.C_VA = p.G_BFP_Y = p.C_BFP = p.G_BFP_FS = 0.0;
+  p.G_BFA_LS = p.G_IP_LS = 0.0;
+  p.options.swing_posture = SwingPosture::held;
+  p.G_swing_L = 10.0;
+  p.G_swing_V = 0.0;
+  p.lambda_IP = -0.05;
+  p.lambda_BFP = 0.1;
+  HindlimbInputs in = hind_inputs();  // IP: l/l_opt - 1 = +0.05; BFP: 0
+  in.Y = {0.0, 0.0};
+  const auto s = hindlimb_swing_stimulation(in, p);
+  // IP: 0.1 + 10 (0.05 + 0.05) = 1.1 -> 1 ; BFP: 0.1 + 10 (0 - 0.1) = -0.9 -> 0.01
+  EXPECT_NEAR(s[hind::IP], 1.0, kTol);
+  EXPECT_NEAR(s[hind::BFP], kMinStimulation, kTol);
+  EXPECT_NEAR(s[hind::VA], 0.1 + 10 * 0.02, kTol);  // lambda_VA = 0: the plain reflex
+}
+
 }  // namespace
 }  // namespace felis::reflex
 
