@@ -120,6 +120,8 @@ parameters:
   G_tilt_roll: {value: 0.0}     # 1/rad; vestibular reflex: VA/EE + G x roll that lowers the leg's side
   G_tilt_pitch: {value: 0.0}    # 1/rad; VA/EE + G x pitch that lowers the leg's girdle
   G_tilt_roll_rate: {value: 0.0}   # s/rad; the same per rad/s of side drop
+  G_RG_VA: {value: 0.0}         # VA stance drive + G max(0, -rg_output): the RG extensor phase
+  G_RG_EE: {value: 0.0}         # EE stance drive, the same
   G_tilt_pitch_rate: {value: 0.0}  # s/rad; and per rad/s of girdle drop
   swing_onset_rg: {value: 0.0}  # RG output that starts a swing with options.swing_onset: cpg
   swing_onset_delay: {value: 0.0}  # s; no CPG-started swing before this time

@@ -91,6 +91,8 @@ std::vector<NamedParameter> controller_parameter_table(ControllerParams& params)
       FELIS_PARAM(G_tilt_pitch, "vestibular reflex on VA/EE per rad of girdle drop (ours) [1/rad]"),
       FELIS_PARAM(G_tilt_roll_rate, "vestibular reflex per rad/s of side drop (ours) [s/rad]"),
       FELIS_PARAM(G_tilt_pitch_rate, "vestibular reflex per rad/s of girdle drop (ours) [s/rad]"),
+      FELIS_PARAM(G_RG_VA, "VA stance drive per unit RG extensor output (ours) [-]"),
+      FELIS_PARAM(G_RG_EE, "EE stance drive per unit RG extensor output (ours) [-]"),
       FELIS_PARAM(swing_onset_rg, "RG output that starts swing, swing_onset = cpg (ours) [-]"),
       FELIS_PARAM(swing_onset_delay, "no CPG-started swing before this time (ours) [s]"),
       FELIS_PARAM(stance_F_on, "stance detector: on threshold [body weight or N]"),

@@ -228,6 +228,11 @@ struct ControllerParams {
   double G_tilt_pitch = 0.0;       // [1/rad]
   double G_tilt_roll_rate = 0.0;   // [s/rad] the same for the rate of that side drop
   double G_tilt_pitch_rate = 0.0;  // [s/rad] and of the girdle drop
+  // RG extensor drive (ours): in the stance law VA (hindlimb) and EE (forelimb) get
+  // + G x max(0, -rg_output), the leg's rhythm generator in its extensor phase, load or no load: a
+  // leg that starts its stance in the air is driven to the ground by the CPG, not by F+ alone.
+  double G_RG_VA = 0.0;  // [-] per unit of RG extensor output
+  double G_RG_EE = 0.0;  // [-]
   // RG output above which a loaded leg starts its swing, with options.swing_onset = cpg [-].
   double swing_onset_rg = 0.0;
   // No CPG-started swing before this time [s] (the cat settles on four feet first).

@@ -48,7 +48,8 @@ std::array<double, 6> forelimb_stance_stimulation(const ForelimbInputs& in,
   // Eq 21: S_WF = S_0,WF + C_WF
   s[fore::WF] = p.S0_WF + p.C_WF;
   // Support feedback (ours, 0 = printed): EE's own F+, vestibular and postural reflexes.
-  s[fore::EE] += p.G_EE_Fplus * in.own_force[fore::EE] + vestibular_feedback(in, p);
+  s[fore::EE] += p.G_EE_Fplus * in.own_force[fore::EE] + vestibular_feedback(in, p) +
+                 p.G_RG_EE * in.rg_extensor;
   for (int m = 0; m < 6; ++m) {
     const bool proximal = m == fore::SF || m == fore::SE;
     s[m] += stance_posture_feedback(in.fibre_length[m], in.optimal_length[m], in.fibre_velocity[m],

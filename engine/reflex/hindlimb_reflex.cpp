@@ -39,7 +39,8 @@ std::array<double, 4> hindlimb_stance_stimulation(const HindlimbInputs& in,
   s[hind::VA] = p.S0_VA + p.G_VA_F * interlimb;
   // Support feedback (ours, 0 = printed): VA's own F+ (III-B-1 text), vestibular and postural
   // reflexes.
-  s[hind::VA] += p.G_VA_Fplus * in.own_force[hind::VA] + vestibular_feedback(in, p);
+  s[hind::VA] += p.G_VA_Fplus * in.own_force[hind::VA] + vestibular_feedback(in, p) +
+                 p.G_RG_VA * in.rg_extensor;
   for (int m = 0; m < 4; ++m) {
     const bool proximal = m == hind::IP || m == hind::BFA;
     s[m] += stance_posture_feedback(in.fibre_length[m], in.optimal_length[m], in.fibre_velocity[m],

@@ -224,3 +224,38 @@ TEST(SupportFeedback, ControllerRoutesAttitudeRatesLikeTheAngles) {
 
 }  // namespace
 }  // namespace felis::reflex
+
+namespace felis::reflex {
+namespace {
+
+// The RG extensor drive: only the extensor phase (rg_output < 0) adds, only to VA and EE, only in
+// the stance law, through the controller's routing of each leg's RG output.
+TEST(SupportFeedback, RgExtensorDriveAddsInTheExtensorPhaseOnly) {
+  ControllerParams p = quiet_params();
+  p.G_RG_VA = 0.5;
+  p.G_RG_EE = 0.25;
+  ReflexInputs in = standing_inputs(100.0);
+  in.rg_output = {-0.4, 0.3, -0.6, 0.0};  // LF, RF extensor / flexor; LH extensor; RH at 0
+  ReflexController reflex(p, 40.0, 0.001);
+  const auto s = reflex.step(in);
+  // LF EE: 0.1 + 0.25 * 0.4 = 0.2; RF EE: the flexor phase adds nothing: 0.1.
+  EXPECT_NEAR(s[flat_muscle_index(kLF, fore::EE)], 0.2, kTol);
+  EXPECT_NEAR(s[flat_muscle_index(kRF, fore::EE)], 0.1, kTol);
+  // LH VA: 0.1 + 0.5 * 0.6 = 0.4; RH VA: 0.1.
+  EXPECT_NEAR(s[flat_muscle_index(kLH, hind::VA)], 0.4, kTol);
+  EXPECT_NEAR(s[flat_muscle_index(kRH, hind::VA)], 0.1, kTol);
+  // Other muscles of an extensor-phase leg are untouched (LH BFA stays at its quiet 0.1).
+  EXPECT_NEAR(s[flat_muscle_index(kLH, hind::BFA)], 0.1, kTol);
+  // In the swing law the drive is absent.
+  in.stance = {false, false, false, false};
+  ControllerParams swing = p;
+  const auto s_swing = ReflexController(swing, 40.0, 0.001).step(in);
+  ControllerParams no_drive = p;
+  no_drive.G_RG_VA = no_drive.G_RG_EE = 0.0;
+  const auto s_swing0 = ReflexController(no_drive, 40.0, 0.001).step(in);
+  EXPECT_NEAR(s_swing[flat_muscle_index(kLH, hind::VA)], s_swing0[flat_muscle_index(kLH, hind::VA)],
+              kTol);
+}
+
+}  // namespace
+}  // namespace felis::reflex

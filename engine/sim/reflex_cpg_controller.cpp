@@ -60,7 +60,10 @@ void ReflexCpgController::compute_stimulations(const body::Sensors& sensors, dou
     inputs_.muscle_force[i] = muscles().force(i);
     inputs_.fibre_velocity[i] = muscles().v_ce(i);
   }
-  for (int leg = 0; leg < 4; ++leg) inputs_.Y[leg] = {pattern_.Y(leg, 0), pattern_.Y(leg, 1)};
+  for (int leg = 0; leg < 4; ++leg) {
+    inputs_.Y[leg] = {pattern_.Y(leg, 0), pattern_.Y(leg, 1)};
+    inputs_.rg_output[leg] = rhythm_.outputs()[leg];
+  }
   out = reflex_->step(inputs_);
 }
 
