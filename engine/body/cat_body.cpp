@@ -31,9 +31,11 @@ bool wide_pad(const LegSpec& leg) { return leg.foot_width > 2.0 * leg.foot_radiu
 // pitch then turns the pad about the vertical by about sin(splay) sin(pitch) (4 degrees at the
 // reference posture) and tilts it by well under a degree: the pad stays level.
 btQuaternion pad_rotation(const LegSpec& leg) {
-  const double side = leg.attachment[1] >= 0.0 ? 1.0 : -1.0;
-  return btQuaternion(btVector3(1, 0, 0), -0.5 * SIMD_PI - side * leg.splay);
+  return btQuaternion(btVector3(1, 0, 0), -0.5 * SIMD_PI - leg_side(leg) * leg.splay);
 }
+
+// Distance between the end-cap centres of a wide pad's capsule.
+double pad_length(const LegSpec& leg) { return leg.foot_width - 2.0 * leg.foot_radius; }
 
 // Solid cylinder of the capsule's length and radius: a close, simple inertia for a limb segment.
 btVector3 segment_inertia(const SegmentSpec& s) {
@@ -162,9 +164,8 @@ struct CatBody::Impl {
             k == 0 ? to_bt(spec.attachment) : btVector3(0, 0, -0.5 * spec.segments[k - 1].length);
         // The first segment carries the splay (a fixed roll of the leg's frame); the distal
         // segments inherit it, so every hinge axis of the leg is tilted the same way.
-        const double side = spec.attachment[1] >= 0.0 ? 1.0 : -1.0;
         const btQuaternion parent_to_this =
-            k == 0 ? btQuaternion(btVector3(1, 0, 0), -side * spec.splay)
+            k == 0 ? btQuaternion(btVector3(1, 0, 0), -leg_side(spec) * spec.splay)
                    : btQuaternion::getIdentity();
         multibody->setupRevolute(link, seg.mass, segment_inertia(seg), parent, parent_to_this,
                                  btVector3(0, 1, 0), parent_com_to_pivot,
@@ -212,8 +213,7 @@ struct CatBody::Impl {
         t.setOrigin(btVector3(0, 0, -0.5 * seg.length));
         if (wide_pad(spec)) {
           t.setRotation(pad_rotation(spec));
-          foot->addChildShape(t, keep(new btCapsuleShapeZ(
-                                     spec.foot_radius, spec.foot_width - 2.0 * spec.foot_radius)));
+          foot->addChildShape(t, keep(new btCapsuleShapeZ(spec.foot_radius, pad_length(spec))));
         } else {
           foot->addChildShape(t, keep(new btSphereShape(spec.foot_radius)));
         }
@@ -347,8 +347,7 @@ struct CatBody::Impl {
           if (wide_pad(spec)) {
             pad.setRotation(t.getRotation() * pad_rotation(spec));
             out.shapes.push_back(
-                pose(pad, ShapeKind::capsule,
-                     {spec.foot_radius, spec.foot_width - 2.0 * spec.foot_radius, 0}, 13 + leg));
+                pose(pad, ShapeKind::capsule, {spec.foot_radius, pad_length(spec), 0}, 13 + leg));
           } else {
             out.shapes.push_back(pose(pad, ShapeKind::sphere, {spec.foot_radius, 0, 0}, 13 + leg));
           }

@@ -20,10 +20,9 @@ Vec3 distal_offset(const LegSpec& leg, const std::array<double, 3>& joint_angles
     forward -= leg.segments[k].length * std::sin(absolute);
     drop += leg.segments[k].length * std::cos(absolute);
   }
-  const double side = leg.attachment[1] >= 0.0 ? 1.0 : -1.0;
   Vec3 p = leg.attachment;
   p[0] += forward;
-  p[1] += side * std::sin(leg.splay) * drop;
+  p[1] += leg_side(leg) * std::sin(leg.splay) * drop;
   p[2] -= std::cos(leg.splay) * drop;
   return p;
 }

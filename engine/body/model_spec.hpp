@@ -54,6 +54,9 @@ struct LegSpec {
   double splay = 0.0;
 };
 
+// +1 for a left leg (attachment y >= 0), -1 for a right one: the outward direction of the splay.
+inline double leg_side(const LegSpec& leg) { return leg.attachment[1] >= 0.0 ? 1.0 : -1.0; }
+
 // Passive knee–ankle compliance of each hindlimb (paper III-A, "pantograph-like"): a torsional
 // spring on q = knee + ankle, so the foot keeps its orientation relative to the thigh. Generalised
 // torque -k (q - q_ref) - d dq/dt acts on both knee and ankle.

@@ -1,5 +1,6 @@
 #include "engine/reflex/reflex_controller.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "engine/reflex/forelimb_reflex.hpp"

@@ -162,15 +162,22 @@ TEST(SupportFeedback, ExcitatoryElbowFlexorDriveOfEq25) {
 namespace felis::reflex {
 namespace {
 
-TEST(SupportFeedback, ShiftedSwingPostureMovesTheSetPointWithY) {
+// Quiet hindlimb swing laws (no PF or length terms of eqs 12-15) with the swing postural reflex
+// G_swing_L = 10 and set-point shifts for IP and BFP, under the given swing_posture.
+ControllerParams swing_posture_params(SwingPosture posture) {
   ControllerParams p = quiet_params();
   p.G_BFA_Y = p.G_IP_Y = p.G_VA_Y = p.C_VA = p.G_BFP_Y = p.C_BFP = p.G_BFP_FS = 0.0;
   p.G_BFA_LS = p.G_IP_LS = 0.0;
-  p.options.swing_posture = SwingPosture::shifted;
+  p.options.swing_posture = posture;
   p.G_swing_L = 10.0;
   p.G_swing_V = 0.0;
   p.lambda_IP = -0.05;  // IP wants to be 5 % of l_opt shorter per unit Y_IP (hip flexion)
   p.lambda_BFP = 0.1;
+  return p;
+}
+
+TEST(SupportFeedback, ShiftedSwingPostureMovesTheSetPointWithY) {
+  const ControllerParams p = swing_posture_params(SwingPosture::shifted);
   HindlimbInputs in = hind_inputs();  // IP: l/l_opt - 1 = +0.05; BFP: 0
   in.Y = {0.6, 0.5};                  // Y_IP = PF_1 = 0.6, Y_BFP = PF_2 = 0.5
   const auto s = hindlimb_swing_stimulation(in, p);
@@ -184,14 +191,7 @@ TEST(SupportFeedback, ShiftedSwingPostureMovesTheSetPointWithY) {
 
 // held: the set point is shifted by the whole lambda whatever Y is (here Y = 0, between PF bursts).
 TEST(SupportFeedback, HeldSwingPostureKeepsTheWholeShift) {
-  ControllerParams p = quiet_params();
-  p.G_BFA_Y = p.G_IP_Y = p.G_VA_Y = p.C_VA = p.G_BFP_Y = p.C_BFP = p.G_BFP_FS = 0.0;
-  p.G_BFA_LS = p.G_IP_LS = 0.0;
-  p.options.swing_posture = SwingPosture::held;
-  p.G_swing_L = 10.0;
-  p.G_swing_V = 0.0;
-  p.lambda_IP = -0.05;
-  p.lambda_BFP = 0.1;
+  const ControllerParams p = swing_posture_params(SwingPosture::held);
   HindlimbInputs in = hind_inputs();  // IP: l/l_opt - 1 = +0.05; BFP: 0
   in.Y = {0.0, 0.0};
   const auto s = hindlimb_swing_stimulation(in, p);
@@ -248,8 +248,7 @@ TEST(SupportFeedback, RgExtensorDriveAddsInTheExtensorPhaseOnly) {
   EXPECT_NEAR(s[flat_muscle_index(kLH, hind::BFA)], 0.1, kTol);
   // In the swing law the drive is absent.
   in.stance = {false, false, false, false};
-  ControllerParams swing = p;
-  const auto s_swing = ReflexController(swing, 40.0, 0.001).step(in);
+  const auto s_swing = ReflexController(p, 40.0, 0.001).step(in);
   ControllerParams no_drive = p;
   no_drive.G_RG_VA = no_drive.G_RG_EE = 0.0;
   const auto s_swing0 = ReflexController(no_drive, 40.0, 0.001).step(in);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/neural/phase_analysis.hpp"
+
 namespace felis::sim {
 namespace {
 
@@ -70,10 +72,8 @@ GaitMetrics gait_metrics(const std::vector<double>& time,
 double footfall_phase_error(const GaitMetrics& measured, const std::array<double, 4>& target) {
   if (measured.strides == 0) return 1.5;
   double error = 0.0;
-  for (int leg : {0, 1, 3}) {  // LF, RF, RH; LH is the reference
-    const double d = std::fmod(std::abs(measured.phase_offset[leg] - target[leg]), 1.0);
-    error += std::min(d, 1.0 - d);
-  }
+  for (int leg : {0, 1, 3})  // LF, RF, RH; LH is the reference
+    error += std::abs(neural::phase_difference(measured.phase_offset[leg], target[leg]));
   return error;
 }
 
