@@ -105,6 +105,16 @@ parameters:
   G_stance_V: {value: 0.0}      # s; their velocity reflex, + G v_CE/l_opt
   G_stance_Lp: {value: 0.0}     # the same stretch reflex for the hip and shoulder muscles
   G_stance_Vp: {value: 0.0}     # s; and their velocity reflex
+  lambda_stance_IP: {value: 0.0}     # l_opt; stance set-point shift: + G_stance (l_CE/l_opt - 1 - lambda)
+  lambda_stance_BFA: {value: 0.0}    # l_opt
+  lambda_stance_BFP: {value: 0.0}    # l_opt
+  lambda_stance_VA: {value: 0.0}     # l_opt
+  lambda_stance_SF: {value: 0.0}     # l_opt
+  lambda_stance_SE: {value: 0.0}     # l_opt
+  lambda_stance_EF: {value: 0.0}     # l_opt
+  lambda_stance_EE: {value: 0.0}     # l_opt
+  lambda_stance_WF: {value: 0.0}     # l_opt
+  lambda_stance_WE: {value: 0.0}     # l_opt
   G_swing_L: {value: 0.0}       # swing laws: stretch reflex of every muscle, + G (l_CE/l_opt - 1)
   G_swing_V: {value: 0.0}       # s; swing laws: velocity reflex, + G v_CE/l_opt
   lambda_IP: {value: 0.0}       # l_opt; swing set-point shift per unit Y (options.swing_posture: shifted)
@@ -154,3 +164,4 @@ options:
   stance_threshold_unit: body_weight     # unit of stance_F_on / stance_F_off (body_weight | newton)
   swing_onset: load                      # what ends stance: the foot unloading, as printed, or also the RG flexor burst (load | cpg)
   swing_end: touchdown                   # what ends a CPG-started swing: touch-down, or also the end of the RG flexor burst (touchdown | burst)
+  vestibular_side: both                  # vestibular reflex on every stance leg, signed, or only on the low side (both | low)

@@ -73,6 +73,16 @@ std::vector<NamedParameter> controller_parameter_table(ControllerParams& params)
       FELIS_PARAM(G_stance_V, "stance velocity reflex + G v_CE/l_opt, distal (ours) [s]"),
       FELIS_PARAM(G_stance_Lp, "stance stretch reflex, hip and shoulder muscles (ours) [-]"),
       FELIS_PARAM(G_stance_Vp, "stance velocity reflex, hip and shoulder muscles (ours) [s]"),
+      FELIS_PARAM(lambda_stance_IP, "IP stance set-point shift (ours) [l_opt]"),
+      FELIS_PARAM(lambda_stance_BFA, "BFA stance set-point shift (ours) [l_opt]"),
+      FELIS_PARAM(lambda_stance_BFP, "BFP stance set-point shift (ours) [l_opt]"),
+      FELIS_PARAM(lambda_stance_VA, "VA stance set-point shift (ours) [l_opt]"),
+      FELIS_PARAM(lambda_stance_SF, "SF stance set-point shift (ours) [l_opt]"),
+      FELIS_PARAM(lambda_stance_SE, "SE stance set-point shift (ours) [l_opt]"),
+      FELIS_PARAM(lambda_stance_EF, "EF stance set-point shift (ours) [l_opt]"),
+      FELIS_PARAM(lambda_stance_EE, "EE stance set-point shift (ours) [l_opt]"),
+      FELIS_PARAM(lambda_stance_WF, "WF stance set-point shift (ours) [l_opt]"),
+      FELIS_PARAM(lambda_stance_WE, "WE stance set-point shift (ours) [l_opt]"),
       FELIS_PARAM(G_swing_L, "swing stretch reflex + G (l_CE/l_opt - 1), every muscle (ours) [-]"),
       FELIS_PARAM(G_swing_V, "swing velocity reflex + G v_CE/l_opt, every muscle (ours) [s]"),
       FELIS_PARAM(lambda_IP, "IP swing set-point shift per unit Y, swing_posture: shifted [l_opt]"),
@@ -206,6 +216,9 @@ std::vector<NamedOption> controller_option_table(ControllerParams& params) {
       make_option("swing_end", &o.swing_end,
                   {{"touchdown", SwingEnd::touchdown}, {"burst", SwingEnd::burst}},
                   "what ends a CPG-started swing: touch-down, or also the RG flexor burst ending"),
+      make_option("vestibular_side", &o.vestibular_side,
+                  {{"both", VestibularSide::both}, {"low", VestibularSide::low}},
+                  "vestibular reflex on every stance leg (signed) or on the low side only"),
   };
 }
 

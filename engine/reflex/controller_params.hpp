@@ -104,6 +104,13 @@ enum class SwingEnd {
               // the stance law's extensors then bring the foot down (the RG extensor phase)
 };
 
+// Which stance legs the vestibular reflex (G_tilt_*) acts on (ours; docs/model.md).
+enum class VestibularSide {
+  both,  // every stance leg, signed: the low side's extensor gets more, the high side's less
+  low,   // only the low side / girdle (the angle and rate terms each rectified at 0): the high
+         // side's extensor keeps its drive, as in a trot its leg may be the only support there
+};
+
 struct InterpretationOptions {
   StretchForceCombination stretch_force_combination = StretchForceCombination::product;
   InterlimbForceCombination interlimb_force_combination = InterlimbForceCombination::product;
@@ -126,6 +133,7 @@ struct InterpretationOptions {
   ThresholdUnit stance_threshold_unit = ThresholdUnit::body_weight;
   SwingOnset swing_onset = SwingOnset::load;
   SwingEnd swing_end = SwingEnd::touchdown;
+  VestibularSide vestibular_side = VestibularSide::both;
 };
 
 // All doubles come first and `options` last: the parameter-table test relies on that layout.
@@ -211,6 +219,16 @@ struct ControllerParams {
   double G_stance_V = 0.0;   // [s] distal muscles, per l_opt/s (lengthening > 0)
   double G_stance_Lp = 0.0;  // [-] hip and shoulder muscles
   double G_stance_Vp = 0.0;  // [s] hip and shoulder muscles
+  // Set-point shifts of that stance reflex, per muscle: + G_L (l_CE / l_opt - 1 - lambda_stance_m).
+  // The reflex then holds the stance leg at the posture where l_CE = (1 + lambda) l_opt instead of
+  // l_opt: a hip / shoulder extensor with lambda < 0 (and its flexor with lambda > 0) sweeps the
+  // stance leg back past the swing's landing posture, which is the stride; a knee / elbow extensor
+  // with lambda < 0 stays active at the short fibre lengths of a loaded stance leg.
+  double lambda_stance_IP = 0.0, lambda_stance_BFA = 0.0;  // [l_opt]
+  double lambda_stance_BFP = 0.0, lambda_stance_VA = 0.0;  // [l_opt]
+  double lambda_stance_SF = 0.0, lambda_stance_SE = 0.0;   // [l_opt]
+  double lambda_stance_EF = 0.0, lambda_stance_EE = 0.0;   // [l_opt]
+  double lambda_stance_WF = 0.0, lambda_stance_WE = 0.0;   // [l_opt]
   // The same postural reflex in the swing laws (every muscle), gated by (1 - max(Y_1, Y_2)): off
   // while the PF burst drives the swing, back once it is over so the leg re-extends for landing.
   double G_swing_L = 0.0;  // [-] per unit of l_CE / l_opt - 1

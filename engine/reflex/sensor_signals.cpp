@@ -40,11 +40,11 @@ double clip_stimulation(double stimulation) {
 }
 
 double stance_posture_feedback(double fibre_length, double optimal_length, double fibre_velocity,
-                               bool proximal, const ControllerParams& p) {
+                               bool proximal, double lambda, const ControllerParams& p) {
   const double gain_length = proximal ? p.G_stance_Lp : p.G_stance_L;
   const double gain_velocity = proximal ? p.G_stance_Vp : p.G_stance_V;
   if (gain_length == 0.0 && gain_velocity == 0.0) return 0.0;
-  return gain_length * (fibre_length / optimal_length - 1.0) +
+  return gain_length * (fibre_length / optimal_length - 1.0 - lambda) +
          gain_velocity * fibre_velocity / optimal_length;
 }
 

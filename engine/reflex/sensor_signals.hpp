@@ -1,6 +1,7 @@
 // Conversions from physical sensor values to the signals the reflex laws read, per the options.
 #pragma once
 
+#include <algorithm>
 #include <array>
 
 #include "engine/reflex/controller_params.hpp"
@@ -36,11 +37,11 @@ inline double combine_interlimb_forces(double F_A, double F_B, InterlimbForceCom
 }
 
 // Postural stretch and velocity reflex added to the stance laws (ours, docs/model.md
-// "Support feedback"): G_L (l_CE / l_opt - 1) + G_V v_CE / l_opt with the distal gains
+// "Support feedback"): G_L (l_CE / l_opt - 1 - lambda) + G_V v_CE / l_opt with the distal gains
 // (G_stance_L, G_stance_V) or, for hip and shoulder muscles, the proximal ones (G_stance_Lp,
-// G_stance_Vp). 0 when the gains are 0 (as printed).
+// G_stance_Vp); lambda = the muscle's lambda_stance_m. 0 when the gains are 0 (as printed).
 double stance_posture_feedback(double fibre_length, double optimal_length, double fibre_velocity,
-                               bool proximal, const ControllerParams& params);
+                               bool proximal, double lambda, const ControllerParams& params);
 // The swing laws' postural reflex of one muscle: with swing_posture gated,
 // (1 - max(Y_1, Y_2)) [G_swing_L (l_CE / l_opt - 1) + G_swing_V v_CE / l_opt]; with shifted,
 // G_swing_L (l_CE / l_opt - 1 - lambda Y_m) + G_swing_V v_CE / l_opt; with held, the same with
@@ -55,8 +56,10 @@ double swing_posture_feedback(double fibre_length, double optimal_length, double
 // inputs with those four fields.
 template <class LimbInputs>
 double vestibular_feedback(const LimbInputs& in, const ControllerParams& p) {
-  return p.G_tilt_roll * in.side_drop + p.G_tilt_roll_rate * in.side_drop_rate +
-         p.G_tilt_pitch * in.girdle_drop + p.G_tilt_pitch_rate * in.girdle_drop_rate;
+  const bool low_only = p.options.vestibular_side == VestibularSide::low;
+  const auto part = [low_only](double x) { return low_only ? std::max(0.0, x) : x; };
+  return part(p.G_tilt_roll * in.side_drop) + part(p.G_tilt_roll_rate * in.side_drop_rate) +
+         part(p.G_tilt_pitch * in.girdle_drop) + part(p.G_tilt_pitch_rate * in.girdle_drop_rate);
 }
 
 // Clips a stimulation to the muscle's valid range [kMinStimulation, kMaxStimulation];

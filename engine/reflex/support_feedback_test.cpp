@@ -74,6 +74,48 @@ TEST(SupportFeedback, VastiOwnForceAndPosturalReflex) {
   EXPECT_NEAR(swing[hind::VA], 0.1 - p.G_VA_Y * 0.0 + p.C_VA, kTol);
 }
 
+TEST(SupportFeedback, StanceSetPointShiftMovesWhereTheReflexIsSilent) {
+  ControllerParams p = quiet_params();
+  p.G_stance_L = 10.0;         // distal: VA, BFP
+  p.G_stance_Lp = 4.0;         // proximal: IP, BFA
+  p.lambda_stance_IP = 0.05;   // IP silent at l_CE = 1.05 l_opt, which it has: 0.1 + 0
+  p.lambda_stance_BFA = -0.1;  // BFA silent at 0.9 l_opt; it is at 0.95: 0.1 + 4 * 0.05 = 0.3
+  p.lambda_stance_VA = -0.02;  // VA at 1.02: 0.1 + 10 * (0.02 + 0.02) = 0.5
+  p.lambda_stance_BFP = 0.01;  // BFP at 1.0: 0.1 + 10 * (-0.01) = 0.0 -> clipped to 0.01
+  const auto s = hindlimb_stance_stimulation(hind_inputs(), p);
+  EXPECT_NEAR(s[hind::IP], 0.1, kTol);
+  EXPECT_NEAR(s[hind::BFA], 0.3, kTol);
+  EXPECT_NEAR(s[hind::VA], 0.5, kTol);
+  EXPECT_NEAR(s[hind::BFP], kMinStimulation, kTol);
+  // The shifts belong to the stance laws: the swing laws do not see them.
+  ControllerParams unshifted = p;
+  unshifted.lambda_stance_IP = unshifted.lambda_stance_BFA = 0.0;
+  unshifted.lambda_stance_VA = unshifted.lambda_stance_BFP = 0.0;
+  p.G_swing_L = unshifted.G_swing_L = 30.0;
+  const auto swing = hindlimb_swing_stimulation(hind_inputs(), p);
+  const auto swing_unshifted = hindlimb_swing_stimulation(hind_inputs(), unshifted);
+  for (int m = 0; m < 4; ++m) EXPECT_EQ(swing[m], swing_unshifted[m]);
+}
+
+TEST(SupportFeedback, ForelimbStanceSetPointShiftPerMuscle) {
+  ControllerParams p = quiet_params();
+  p.G_stance_L = 10.0;
+  p.G_stance_Lp = 4.0;
+  p.lambda_stance_SE = -0.05;  // SE at l_opt, silent at 0.95: 0.1 + 4 * 0.05 = 0.3
+  p.lambda_stance_EE = -0.02;  // EE at l_opt: 0.1 + 10 * 0.02 = 0.3
+  p.lambda_stance_WF = 0.02;   // WF at l_opt: 0.1 - 10 * 0.02 < 0.01 -> clipped
+  ForelimbInputs in;
+  in.fibre_length.fill(0.03);
+  in.optimal_length.fill(0.03);
+  const auto s = forelimb_stance_stimulation(in, p);
+  EXPECT_NEAR(s[fore::SF], 0.1, kTol);
+  EXPECT_NEAR(s[fore::SE], 0.3, kTol);
+  EXPECT_NEAR(s[fore::EF], 0.1, kTol);
+  EXPECT_NEAR(s[fore::EE], 0.3, kTol);
+  EXPECT_NEAR(s[fore::WF], kMinStimulation, kTol);
+  EXPECT_NEAR(s[fore::WE], 0.1, kTol);
+}
+
 TEST(SupportFeedback, TricepsOwnForceAndTilt) {
   ControllerParams p = quiet_params();
   p.G_EE_Fplus = 0.25;
@@ -89,20 +131,36 @@ TEST(SupportFeedback, TricepsOwnForceAndTilt) {
   for (int m : {fore::SF, fore::SE, fore::EF, fore::WF, fore::WE}) EXPECT_NEAR(s[m], 0.1, kTol);
 }
 
-TEST(SupportFeedback, ControllerRoutesRollToTheLowSide) {
+// The controller's stimulations with the torso rolled 0.1 rad (right side down) and pitched
+// 0.05 rad (nose down), vestibular gains 2 (roll) and 1 (pitch), every other term quiet.
+auto tilted_stimulations(VestibularSide side) {
   ControllerParams p = quiet_params();
+  p.options.vestibular_side = side;
   p.G_tilt_roll = 2.0;
   p.G_tilt_pitch = 1.0;
   ReflexInputs in = standing_inputs(100.0);
   in.torso_roll = 0.1;    // + lowers the right side
   in.torso_pitch = 0.05;  // + lowers the nose
   ReflexController reflex(p, 40.0, 0.001);
-  const auto s = reflex.step(in);
+  return reflex.step(in);
+}
+
+TEST(SupportFeedback, ControllerRoutesRollToTheLowSide) {
+  const auto s = tilted_stimulations(VestibularSide::both);
   // Right legs: + 2 * 0.1; left legs: - 2 * 0.1. Forelimbs + 1 * 0.05, hindlimbs - 1 * 0.05.
   EXPECT_NEAR(s[flat_muscle_index(kRF, fore::EE)], 0.1 + 0.2 + 0.05, kTol);
   EXPECT_NEAR(s[flat_muscle_index(kLF, fore::EE)], kMinStimulation, kTol);  // 0.1 - 0.2 + 0.05
   EXPECT_NEAR(s[flat_muscle_index(kRH, hind::VA)], 0.1 + 0.2 - 0.05, kTol);
   EXPECT_NEAR(s[flat_muscle_index(kLH, hind::VA)], kMinStimulation, kTol);  // 0.1 - 0.2 - 0.05
+}
+
+TEST(SupportFeedback, LowSideVestibularReflexLeavesTheHighSideAlone) {
+  const auto s = tilted_stimulations(VestibularSide::low);
+  // Each term rectified at 0: right legs + 2 * 0.1, left legs 0; forelimbs + 1 * 0.05, hind 0.
+  EXPECT_NEAR(s[flat_muscle_index(kRF, fore::EE)], 0.1 + 0.2 + 0.05, kTol);
+  EXPECT_NEAR(s[flat_muscle_index(kLF, fore::EE)], 0.1 + 0.05, kTol);
+  EXPECT_NEAR(s[flat_muscle_index(kRH, hind::VA)], 0.1 + 0.2, kTol);
+  EXPECT_NEAR(s[flat_muscle_index(kLH, hind::VA)], 0.1, kTol);
 }
 
 TEST(SupportFeedback, OwnForceIsNormalisedByMaxForceAndDelayed) {
