@@ -75,8 +75,11 @@ RhythmStats rhythm(const sim::Recording& rec, double from) {
   return s;
 }
 
-// The RG network runs whatever the body does; an upright torso is held by the posture-free
-// reflex controller only as well as it can, so these tests look at the neural outputs alone.
+double scenario_period(const std::string& file) {
+  return scenarios::load_scenario(kConfigs / file).controller.cpg.period;
+}
+
+// The RG network runs whatever the body does, so these tests look at the neural outputs alone.
 TEST(Scenario, WalkAndTrotRhythmsHoldTheirFootfallOffsets) {
   const std::vector<std::string> longer{"duration=6"};
   const RhythmStats walk = rhythm(run("walk.yaml", longer).recording, 2.0);
@@ -89,11 +92,45 @@ TEST(Scenario, WalkAndTrotRhythmsHoldTheirFootfallOffsets) {
   EXPECT_LT(std::min(trot.offset[body::RF].mean, 1.0 - trot.offset[body::RF].mean), 0.1);
   EXPECT_NEAR(trot.offset[body::LF].mean, 0.5, 0.1);
   EXPECT_NEAR(trot.offset[body::RH].mean, 0.5, 0.1);
+  // Each RG settles at the period its scenario asks for.
   const RhythmStats slow = rhythm(run("slow.yaml", longer).recording, 2.0);
-  // The slow walk's period is clearly longer than the walk's (the scenario asks 1.3 s vs 0.9 s).
-  EXPECT_GT(slow.period, 1.2 * walk.period);
-  EXPECT_NEAR(walk.period, 0.9, 0.05);
-  EXPECT_NEAR(slow.period, 1.3, 0.05);
+  EXPECT_NEAR(walk.period, scenario_period("walk.yaml"), 0.05);
+  EXPECT_NEAR(slow.period, scenario_period("slow.yaml"), 0.05);
+  EXPECT_NEAR(trot.period, scenario_period("trot.yaml"), 0.05);
+}
+
+double circular_distance(double a, double b) {
+  const double d = std::fmod(std::fabs(a - b), 1.0);
+  return std::min(d, 1.0 - d);
+}
+
+// Issue #6's done-when, on the committed gait files (params/optimized.yaml): each runs 20 s
+// without falling and moves forward; the steady speeds after 2 s are ordered slow < walk < trot
+// with at least 15 % between neighbours; the footfall phases from the stance columns match the
+// pattern within 0.12 cycle (walk: LF 0.25, RH 0.5, RF 0.75 after LH; trot: RF 0, LF and RH 0.5).
+TEST(Scenario, TheCatWalksAtThreeSpeedsOnOneParameterSet) {
+  const std::vector<std::string> twenty{"duration=20", "measure_from=2"};
+  struct Gait {
+    std::string file;
+    std::array<double, 4> target;  // LF RF LH RH after LH
+    double speed = 0.0;
+  };
+  std::array<Gait, 3> gaits{Gait{"slow.yaml", {0.25, 0.75, 0.0, 0.5}},
+                            Gait{"walk.yaml", {0.25, 0.75, 0.0, 0.5}},
+                            Gait{"trot.yaml", {0.5, 0.0, 0.0, 0.5}}};
+  for (Gait& g : gaits) {
+    const sim::Summary s = run(g.file, twenty).summary;
+    EXPECT_FALSE(s.fell) << g.file << ": " << s.fall_reason << " at " << s.t_stop;
+    EXPECT_GT(s.distance, 0.0) << g.file;
+    EXPECT_GT(s.steady_speed, 0.0) << g.file;
+    EXPECT_GE(s.gait.strides, 10) << g.file;
+    for (int leg : {body::LF, body::RF, body::RH})
+      EXPECT_LE(circular_distance(s.gait.phase_offset[leg], g.target[leg]), 0.12)
+          << g.file << " leg " << body::kLegNames[leg] << " at " << s.gait.phase_offset[leg];
+    g.speed = s.steady_speed;
+  }
+  EXPECT_GE(gaits[1].speed, 1.15 * gaits[0].speed) << "walk vs slow";
+  EXPECT_GE(gaits[2].speed, 1.15 * gaits[1].speed) << "trot vs walk";
 }
 
 }  // namespace

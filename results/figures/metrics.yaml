@@ -14,66 +14,63 @@ gaits:
   walk:
     scenario: configs/walk.yaml
     duration: 5
-    distance: 0.129714
-    mean_speed: 0.179908
-    steady_speed: 0
-    fell: true
-    t_stop: 0.721
-    fall_reason: 'body contact'
-    torso_ax_range: [0, 0]
-    torso_ax_rms: 0
-    torso_height_mean: 0
-    F1: 34762.5
-    F2: 135.388
-    f_stim: 1271.17
-    f_fall: 85.58
-    f_dis: 2.87029
-    f_osc: 109.586
-    stride_frequency: 0
-    strides: 0
-    duty_factor: {LF: 0, RF: 0, LH: 0, RH: 0}
+    distance: 0.114508
+    mean_speed: 0.0229016
+    steady_speed: 0.01901
+    fell: false
+    t_stop: 5
+    torso_ax_range: [-2.07825, 2.33977]
+    torso_ax_rms: 0.984651
+    torso_height_mean: 0.23272
+    F1: 39708.9
+    F2: 1671.89
+    f_stim: 5999.06
+    f_fall: 0
+    f_dis: 2.88549
+    f_osc: 830.947
+    stride_frequency: 0.938967
+    strides: 3
+    duty_factor: {LF: 0.809683, RF: 0.814691, LH: 0.644407, RH: 0.72788}
   slow:
     scenario: configs/slow.yaml
     duration: 5
-    distance: 0.129766
-    mean_speed: 0.179981
-    steady_speed: 0
-    fell: true
-    t_stop: 0.721
-    fall_reason: 'body contact'
-    torso_ax_range: [0, 0]
-    torso_ax_rms: 0
-    torso_height_mean: 0
-    F1: 34761.1
-    F2: 135.507
-    f_stim: 1270.87
-    f_fall: 85.58
-    f_dis: 2.87023
-    f_osc: 109.689
-    stride_frequency: 0
-    strides: 0
-    duty_factor: {LF: 0, RF: 0, LH: 0, RH: 0}
+    distance: 0.109676
+    mean_speed: 0.0219352
+    steady_speed: 0.0288606
+    fell: false
+    t_stop: 5
+    torso_ax_range: [-2.27563, 2.09791]
+    torso_ax_rms: 0.81978
+    torso_height_mean: 0.233144
+    F1: 40011.5
+    F2: 1467.25
+    f_stim: 6204.99
+    f_fall: 0
+    f_dis: 2.89032
+    f_osc: 728.624
+    stride_frequency: 1
+    strides: 2
+    duty_factor: {LF: 0.853088, RF: 0.841402, LH: 0.664441, RH: 0.676127}
   trot:
     scenario: configs/trot.yaml
     duration: 5
-    distance: 0.137572
-    mean_speed: 0.188972
-    steady_speed: 0
-    fell: true
-    t_stop: 0.728
-    fall_reason: 'body contact'
-    torso_ax_range: [0, 0]
-    torso_ax_rms: 0
-    torso_height_mean: 0
-    F1: 34604
-    F2: 147.998
-    f_stim: 1270.04
-    f_fall: 85.44
-    f_dis: 2.86243
-    f_osc: 120.46
-    stride_frequency: 0
-    strides: 0
-    duty_factor: {LF: 0, RF: 0, LH: 0, RH: 0}
+    distance: 0.22749
+    mean_speed: 0.0454979
+    steady_speed: 0.0481849
+    fell: false
+    t_stop: 5
+    torso_ax_range: [-1.70863, 2.19983]
+    torso_ax_rms: 0.744671
+    torso_height_mean: 0.229526
+    F1: 35880.9
+    F2: 1246.69
+    f_stim: 4430.73
+    f_fall: 0
+    f_dis: 2.77251
+    f_osc: 618.346
+    stride_frequency: 1.51515
+    strides: 4
+    duty_factor: {LF: 0.652755, RF: 0.584307, LH: 0.63773, RH: 0.699499}
 optimization:
   record: results/optimization/table1-short
   generations:
