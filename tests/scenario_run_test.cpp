@@ -99,11 +99,6 @@ TEST(Scenario, WalkAndTrotRhythmsHoldTheirFootfallOffsets) {
   EXPECT_NEAR(trot.period, scenario_period("trot.yaml"), 0.05);
 }
 
-double circular_distance(double a, double b) {
-  const double d = std::fmod(std::fabs(a - b), 1.0);
-  return std::min(d, 1.0 - d);
-}
-
 // Issue #6's done-when, on the committed gait files (params/optimized.yaml): each runs 20 s
 // without falling and moves forward; the steady speeds after 2 s are ordered slow < walk < trot
 // with at least 15 % between neighbours; the footfall phases from the stance columns match the
@@ -125,7 +120,7 @@ TEST(Scenario, TheCatWalksAtThreeSpeedsOnOneParameterSet) {
     EXPECT_GT(s.steady_speed, 0.0) << g.file;
     EXPECT_GE(s.gait.strides, 10) << g.file;
     for (int leg : {body::LF, body::RF, body::RH})
-      EXPECT_LE(circular_distance(s.gait.phase_offset[leg], g.target[leg]), 0.12)
+      EXPECT_LE(std::abs(neural::phase_difference(s.gait.phase_offset[leg], g.target[leg])), 0.12)
           << g.file << " leg " << body::kLegNames[leg] << " at " << s.gait.phase_offset[leg];
     g.speed = s.steady_speed;
   }

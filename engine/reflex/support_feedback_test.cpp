@@ -177,12 +177,6 @@ TEST(SupportFeedback, OwnForceIsNormalisedByMaxForceAndDelayed) {
   EXPECT_NEAR(reflex.step(in)[va], 0.1 + 0.3, kTol);
 }
 
-}  // namespace
-}  // namespace felis::reflex
-
-namespace felis::reflex {
-namespace {
-
 TEST(SupportFeedback, SwingPosturalReflexWaitsForThePfBurstToEnd) {
   ControllerParams p = quiet_params();
   p.G_BFA_Y = p.G_IP_Y = p.G_VA_Y = p.C_VA = p.G_BFP_Y = p.C_BFP = p.G_BFP_FS = 0.0;
@@ -213,12 +207,6 @@ TEST(SupportFeedback, ExcitatoryElbowFlexorDriveOfEq25) {
   p.options.ef_swing_drive = EfSwingDrive::excitatory;
   EXPECT_NEAR(forelimb_swing_stimulation(in, p)[fore::EF], 0.4, kTol);
 }
-
-}  // namespace
-}  // namespace felis::reflex
-
-namespace felis::reflex {
-namespace {
 
 // Quiet hindlimb swing laws (no PF or length terms of eqs 12-15) with the swing postural reflex
 // G_swing_L = 10 and set-point shifts for IP and BFP, under the given swing_posture.
@@ -259,12 +247,6 @@ TEST(SupportFeedback, HeldSwingPostureKeepsTheWholeShift) {
   EXPECT_NEAR(s[hind::VA], 0.1 + 10 * 0.02, kTol);  // lambda_VA = 0: the plain reflex
 }
 
-}  // namespace
-}  // namespace felis::reflex
-
-namespace felis::reflex {
-namespace {
-
 TEST(SupportFeedback, ControllerRoutesAttitudeRatesLikeTheAngles) {
   ControllerParams p = quiet_params();
   p.G_tilt_roll_rate = 0.5;
@@ -279,12 +261,6 @@ TEST(SupportFeedback, ControllerRoutesAttitudeRatesLikeTheAngles) {
   EXPECT_NEAR(s[flat_muscle_index(kLH, hind::VA)], kMinStimulation, kTol);
   EXPECT_NEAR(s[flat_muscle_index(kRH, hind::VA)], 0.4, kTol);
 }
-
-}  // namespace
-}  // namespace felis::reflex
-
-namespace felis::reflex {
-namespace {
 
 // The RG extensor drive: only the extensor phase (rg_output < 0) adds, only to VA and EE, only in
 // the stance law, through the controller's routing of each leg's RG output.
