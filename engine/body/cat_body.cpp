@@ -286,6 +286,12 @@ struct CatBody::Impl {
     sensors.torso_roll = roll;
     sensors.torso_pitch = pitch;
     sensors.torso_yaw = yaw;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const int foot = kJointsPerLeg * leg + kJointsPerLeg - 1;
+      const double length = model.legs[leg].segments[kJointsPerLeg - 1].length;
+      const btTransform& t = multibody->getLink(foot).m_collider->getWorldTransform();
+      sensors.foot_position[leg] = from_bt(t * btVector3(0, 0, -0.5 * length));
+    }
     read_contacts();
   }
 

@@ -34,6 +34,35 @@ TEST(CatBody, StandingHeightFromForwardKinematics) {
   EXPECT_NEAR(body.sensors().torso_position[2], std::max(hind, fore), 1e-9);
 }
 
+// The toe is the distal end of the foot segment: in the reference posture, the chain of segment
+// vectors (-sin a, -cos a) x length at absolute angles a (hind -40, 50, -20 deg; fore 35, -5,
+// -20 deg) from the leg's attachment, the torso level at the standing height.
+TEST(CatBody, FootPositionIsTheDistalEndOfTheFootSegment) {
+  const ModelSpec model = test_cat();
+  const double height = standing_torso_height(model);
+  CatBody body(model, WorldSpec{});
+  const Sensors& s = body.sensors();
+  const double hind_x =
+      -0.125 + 0.104 * std::sin(deg(40)) - 0.111 * std::sin(deg(50)) + 0.065 * std::sin(deg(20));
+  const double hind_z =
+      height - 0.02 -
+      (0.104 * std::cos(deg(40)) + 0.111 * std::cos(deg(50)) + 0.065 * std::cos(deg(20)));
+  const double fore_x =
+      0.125 - 0.0957 * std::sin(deg(35)) + 0.0848 * std::sin(deg(5)) + 0.035 * std::sin(deg(20));
+  const double fore_z =
+      height - 0.036 -
+      (0.0957 * std::cos(deg(35)) + 0.0848 * std::cos(deg(5)) + 0.035 * std::cos(deg(20)));
+  const Vec3 expected[kNumLegs] = {{fore_x, 0.04, fore_z},
+                                   {fore_x, -0.04, fore_z},
+                                   {hind_x, 0.045, hind_z},
+                                   {hind_x, -0.045, hind_z}};
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    for (int i = 0; i < 3; ++i)
+      EXPECT_NEAR(s.foot_position[leg][i], expected[leg][i], 1e-9) << kLegNames[leg] << " " << i;
+  // The hind paw sets the standing height: its toe sits one end-cap radius (0.009 m) above ground.
+  EXPECT_NEAR(s.foot_position[LH][2], 0.009, 1e-9);
+}
+
 TEST(CatBody, FreeBodyFallsHalfGTSquared) {
   WorldSpec world;
   world.drop_height = 1.0;  // ground is reached after ~0.45 s

@@ -19,6 +19,9 @@ struct Sensors {
   double torso_roll = 0.0;        // rad, about x
   double torso_pitch = 0.0;       // rad, about y (positive = nose down)
   double torso_yaw = 0.0;         // rad, about z
+  // m, world: the toe of each leg, the distal end of its foot segment (the centre of the pad sphere
+  // or pad capsule), legs LF RF LH RH.
+  std::array<Vec3, kNumLegs> foot_position{};
 };
 
 }  // namespace felis::body

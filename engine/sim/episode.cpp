@@ -24,6 +24,11 @@ std::vector<std::string> base_columns() {
       c.push_back(j + "_torque");
       c.push_back(j + "_passive_torque");
     }
+  for (int leg = 0; leg < body::kNumLegs; ++leg) {
+    const std::string l = body::kLegNames[leg];
+    c.push_back(l + "_foot_x");
+    c.push_back(l + "_foot_z");
+  }
   return c;
 }
 
@@ -107,6 +112,10 @@ EpisodeResult run_episode(const EpisodeSpec& spec, Controller& controller,
       put(s.joint_velocity[j]);
       put(torques[j]);
       put(cat.passive_torques()[j]);
+    }
+    for (int leg = 0; leg < 4; ++leg) {
+      put(s.foot_position[leg][0]);
+      put(s.foot_position[leg][2]);
     }
     controller.channel_values(channels);
     for (double v : channels) put(v);
