@@ -18,7 +18,8 @@ std::vector<double> touchdowns(const std::vector<double>& time, const std::vecto
   for (std::size_t i = 1; i < time.size(); ++i) {
     if (stance[i - 1] >= 0.5 && stance[i] < 0.5) lift_off = time[i];
     const bool touch_down = stance[i - 1] < 0.5 && stance[i] >= 0.5;
-    if (touch_down && time[i] >= from && time[i] - lift_off >= min_swing) out.push_back(time[i]);
+    if (touch_down && time[i] >= from && lasts_at_least(time[i] - lift_off, min_swing))
+      out.push_back(time[i]);
   }
   return out;
 }

@@ -13,6 +13,11 @@ struct GaitMetrics {
   int strides = 0;                       // complete LH strides measured
 };
 
+// Whether a swing of `swing` seconds lasts at least `min_swing`. The sample times are sums of
+// physics steps, so a swing of exactly min_swing (12 samples of 5 ms for 0.06 s) can come out a
+// few ulp short; a 1 ns slack counts it, as the rule says.
+inline bool lasts_at_least(double swing, double min_swing) { return swing >= min_swing - 1e-9; }
+
 // `time` and each `stance[leg]` (1 stance, 0 swing) are sampled together; only samples at
 // time >= from count. A touch-down is a 0 -> 1 transition that ends a swing of at least
 // `min_swing` seconds (shorter unloadings are touch-down chatter, not steps; 0 counts every

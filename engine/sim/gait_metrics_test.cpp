@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace felis::sim {
@@ -76,6 +77,35 @@ TEST(GaitMetrics, ChatterIsNotAStrideWithMinSwing) {
   // 19 touch-downs, 18 intervals.
   const GaitMetrics without = gait_metrics(t, stance, 0.8, 0.0);
   EXPECT_EQ(without.strides, 18);
+}
+
+// A swing of exactly min_swing counts, also when the sample times' round-off makes it a hair short
+// (2.56 - 2.5 computed from sums of 1 ms steps); a swing one 5 ms sample shorter does not.
+TEST(GaitMetrics, SwingOfExactlyMinSwingCounts) {
+  std::vector<double> t;
+  std::array<std::vector<double>, 4> stance;
+  // LH: stance, swing from 0.5 s, touch-down a hair before 0.56 s; stance, swing from 1.5 s,
+  // touch-down 55 ms later; stance, swing from 2.5 s, down a hair before 2.56 s. The other legs
+  // stand.
+  const double hair = 1e-12;
+  const std::vector<std::pair<double, double>> swings{
+      {0.5, 0.56 - hair}, {1.5, 1.555}, {2.5, 2.56 - hair}};
+  for (double time = 0.0; time < 3.0; time += 0.0025) t.push_back(time);
+  for (const auto& [up, down] : swings) {
+    t.push_back(up);
+    t.push_back(down);
+  }
+  std::sort(t.begin(), t.end());
+  for (double time : t) {
+    bool swing = false;
+    for (const auto& [up, down] : swings) swing = swing || (time >= up && time < down);
+    for (int leg = 0; leg < 4; ++leg) stance[leg].push_back(leg == 2 && swing ? 0.0 : 1.0);
+  }
+  ASSERT_LT((0.56 - hair) - 0.5, 0.06);
+  const GaitMetrics m = gait_metrics(t, stance, 0.0, 0.06);
+  // Touch-downs at 0.56 and 2.56 s (not 1.555): one stride of 2 s.
+  EXPECT_EQ(m.strides, 1);
+  EXPECT_NEAR(m.stride_frequency, 0.5, 1e-9);
 }
 
 // Phase error against a pattern: circular distances, each at most half a cycle, summed over LF, RF
