@@ -151,7 +151,7 @@ ScenarioSpec load_scenario(const std::filesystem::path& file,
     root.fail("duration", "expected a duration of at least one timestep");
   ep.measure_from =
       root.number_in("measure_from", std::min(1.0, 0.5 * ep.duration), Range::at_least(0.0));
-  ep.min_swing = root.number_in("min_swing", 0.04, Range::at_least(0.0));
+  ep.min_swing = root.number_in("min_swing", 0.06, Range::at_least(0.0));
 
   MapReader terrain = root.optional_map("terrain");
   ep.world.friction = terrain.number_in("friction", 0.9, Range::above(0.0));

@@ -27,7 +27,7 @@ struct EpisodeSpec {
   int record_every = 5;       // physics steps between recorded samples (5 ms at dt = 1 ms)
   bool stop_on_fall = false;  // end the episode at the first fall (the optimiser does)
   double measure_from = 1.0;  // s; gait and acceleration measures ignore the start-up before this
-  double min_swing = 0.04;    // s; shorter unloadings are not steps in the gait measures
+  double min_swing = 0.06;    // s; shorter unloadings are not steps in the gait measures
   StanceThresholds stance;
   FitnessOptions fitness;         // how eqs 28-33 are read (docs/model.md)
   double desired_distance = 3.0;  // m, d_l of eq 32 (for a 5 s episode, see FitnessOptions)
