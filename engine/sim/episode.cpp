@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/reflex/stance_detector.hpp"
+#include "engine/sim/gait_measures.hpp"
 
 namespace felis::sim {
 namespace {
@@ -84,6 +85,9 @@ EpisodeResult run_episode(const EpisodeSpec& spec, Controller& controller,
   double ax_sq = 0.0, height_sum = 0.0, vx_sum = 0.0;
   std::array<double, 4> grf_sum{};
   long measured = 0;
+  // The measured window's samples, for the gait measures (gait_measures.hpp).
+  std::vector<double> window_time, window_x, window_vx, window_effort;
+  std::array<std::vector<double>, 4> window_stance, window_toe;
   sum.t_stop = spec.duration;
 
   auto record = [&](const body::Sensors& s) {
@@ -133,6 +137,17 @@ EpisodeResult run_episode(const EpisodeSpec& spec, Controller& controller,
       vx_sum += s.torso_velocity[0];
       for (int leg = 0; leg < 4; ++leg) grf_sum[leg] += s.foot_force[leg];
       ++measured;
+      window_time.push_back(s.time);
+      window_x.push_back(s.torso_position[0]);
+      window_vx.push_back(s.torso_velocity[0]);
+      double effort = 0.0;
+      for (double S : stimulations) effort += S * S;
+      window_effort.push_back(effort);
+      for (int leg = 0; leg < 4; ++leg) {
+        window_stance[leg].push_back(stance[leg] ? 1.0 : 0.0);
+        const auto& p = s.foot_position[leg];
+        window_toe[leg].push_back(p[0] * normal[0] + p[1] * normal[1] + p[2] * normal[2]);
+      }
     }
   };
 
@@ -192,7 +207,23 @@ EpisodeResult run_episode(const EpisodeSpec& spec, Controller& controller,
     sum.has_f_phase = true;
     sum.fitness.f_phase = footfall_phase_error(sum.gait, spec.target_phase);
     sum.fitness.F1 += spec.fitness.phase_gain * sum.fitness.f_phase;
+    sum.phase_error_max = phase_error_max(sum.gait, spec.target_phase);
   }
+
+  sum.survived_fraction = spec.duration > 0 ? sum.t_stop / spec.duration : 0.0;
+  if (sum.gait.stride_frequency > 0) {
+    sum.cycle = 1.0 / sum.gait.stride_frequency;
+    sum.stride_length = sum.steady_speed * sum.cycle;
+  }
+  const SwingMeasures swings =
+      swing_measures(window_time, window_stance, window_toe, spec.min_swing);
+  sum.swing_duration = swings.swing_duration;
+  sum.foot_clearance = swings.foot_clearance;
+  sum.short_liftoffs = swings.short_liftoffs;
+  sum.cost_of_transport =
+      cost_of_transport(window_effort, record_every * dt, window_x, sum.mass, spec.world.gravity);
+  sum.speed_fluctuation = speed_fluctuation(window_vx, sum.steady_speed);
+  sum.forward_window_fraction = forward_window_fraction(window_time, window_vx, 0.05);
   return result;
 }
 

@@ -56,6 +56,18 @@ struct Summary {
   GaitMetrics gait;
   bool has_f_phase = false;  // fitness.f_phase was measured (the episode has a CPG pattern)
   long steps = 0;
+  // Gait measures for the optimiser's objective (engine/sim/gait_measures.hpp), all over
+  // [measure_from, t_stop]; legs LF RF LH RH. Defined in docs/configuration.md ("Outputs").
+  double survived_fraction = 0.0;          // t_stop / duration (1 if it did not fall)
+  double cycle = 0.0;                      // s, 1 / gait.stride_frequency (0 without a stride)
+  double stride_length = 0.0;              // m, steady_speed x cycle (0 without a stride)
+  std::array<double, 4> swing_duration{};  // s, mean swing of at least min_swing (0 if none)
+  std::array<double, 4> foot_clearance{};  // m, mean (highest toe - toe at touch-down) per swing
+  std::array<int, 4> short_liftoffs{};     // lift-offs whose swing was shorter than min_swing
+  double phase_error_max = 0.0;  // cycles, worst footfall phase error (0.5 no stride, 0 no target)
+  double cost_of_transport = 0.0;        // sum S^2 dt / (m g max(distance, 0.01 m)), docs/model.md
+  double speed_fluctuation = 0.0;        // m/s, rms of (torso vx - steady_speed)
+  double forward_window_fraction = 0.0;  // fraction of 50 ms windows with mean torso vx > 0
 };
 
 struct EpisodeResult {

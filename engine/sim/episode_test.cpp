@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numeric>
 
 #include "engine/body/test_model.hpp"
@@ -47,6 +48,56 @@ TEST(Episode, PassiveCatCollapses) {
   const EpisodeResult r = run_episode(spec, passive);
   EXPECT_TRUE(r.summary.fell);
   EXPECT_LT(r.summary.t_stop, 2.0);
+}
+
+// The gait measures of a cat that stands still after landing (measured from 1 s): no strides, no
+// swings, no muscles (the posture harness has no stimulations), and it did not fall.
+TEST(Episode, StandingCatHasNoStridesSwingsOrEffort) {
+  const EpisodeSpec spec = standing_spec(3.0);
+  PostureController posture(spec.model, PostureGains{});
+  const EpisodeResult r = run_episode(spec, posture);
+  const Summary& s = r.summary;
+  ASSERT_FALSE(s.fell);
+  EXPECT_EQ(s.survived_fraction, 1.0);
+  EXPECT_EQ(s.cycle, 0.0);
+  EXPECT_EQ(s.stride_length, 0.0);
+  for (int leg = 0; leg < 4; ++leg) {
+    EXPECT_EQ(s.swing_duration[leg], 0.0);
+    EXPECT_EQ(s.foot_clearance[leg], 0.0);
+    EXPECT_EQ(s.short_liftoffs[leg], 0);
+  }
+  EXPECT_EQ(s.phase_error_max, 0.0);  // no target phase
+  EXPECT_EQ(s.cost_of_transport, 0.0);
+  // The rms about steady_speed of the recorded torso_vx from measure_from (1 s) on: the landing's
+  // settling, a few mm/s.
+  const Recording& rec = r.recording;
+  double sq = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < rec.rows(); ++i)
+    if (rec.at(i, rec.column("t")) >= 1.0 - 1e-9) {
+      const double dv = rec.at(i, rec.column("torso_vx")) - s.steady_speed;
+      sq += dv * dv;
+      ++n;
+    }
+  EXPECT_EQ(n, 401);  // 1.000 ... 3.000 s every 5 ms
+  EXPECT_NEAR(s.speed_fluctuation, std::sqrt(sq / n), 1e-12);
+  EXPECT_LT(s.speed_fluctuation, 0.01);
+}
+
+// The fallen cat survived t_stop of the 2 s; the toes are recorded for every leg.
+TEST(Episode, CollapsedCatSurvivedFractionAndToeColumns) {
+  const EpisodeSpec spec = standing_spec(2.0);
+  PassiveController passive;
+  const EpisodeResult r = run_episode(spec, passive);
+  ASSERT_TRUE(r.summary.fell);
+  EXPECT_DOUBLE_EQ(r.summary.survived_fraction, r.summary.t_stop / 2.0);
+  for (const char* leg : body::kLegNames) {
+    EXPECT_GE(r.recording.column(std::string(leg) + "_foot_x"), 0) << leg;
+    EXPECT_GE(r.recording.column(std::string(leg) + "_foot_z"), 0) << leg;
+  }
+  // At t = 0 the hind toes are one end-cap radius (0.009 m) above ground plus the 2 cm drop
+  // (the test cat's numbers, engine/body/cat_body_test.cpp).
+  EXPECT_NEAR(r.recording.at(0, r.recording.column("LH_foot_z")), 0.009 + 0.02, 1e-9);
 }
 
 TEST(Episode, IdenticalRunsAreBitIdentical) {
