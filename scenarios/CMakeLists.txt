@@ -19,7 +19,7 @@ target_link_libraries(felis PRIVATE felis_scenarios felis_optimize_command CLI11
 set_target_properties(felis PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 felis_test(scenarios_test SOURCES model_loader_test.cpp scenario_loader_test.cpp muscle_loader_test.cpp
-           parameter_file_test.cpp muscle_bench_scenario_test.cpp
+           parameter_file_test.cpp muscle_bench_scenario_test.cpp summary_writer_test.cpp
            DEPS felis_scenarios)
 
 felis_test(scenarios_figures_test SOURCES run_outputs_test.cpp figures_command_test.cpp
