@@ -55,6 +55,7 @@ std::string format_summary(const std::string& scenario_name, const sim::Summary&
     y << YAML::Key << key << YAML::Value << value;
   };
   auto number = [](double v) { return num(v); };
+  auto integer = [](int v) { return std::to_string(v); };
   y << YAML::BeginMap;
   y << YAML::Key << "scenario" << YAML::Value;
   if (needs_quotes(scenario_name)) y << YAML::DoubleQuoted;
@@ -89,6 +90,17 @@ std::string format_summary(const std::string& scenario_name, const sim::Summary&
     y << YAML::Key << kLegs[leg] << YAML::Value << num(s.gait.phase_offset[leg]);
   y << YAML::EndMap;
   line("steps", std::to_string(s.steps));
+  // The gait measures of the optimiser's objective (docs/configuration.md, "Outputs").
+  line("survived_fraction", num(s.survived_fraction));
+  line("cycle", num(s.cycle));
+  line("stride_length", num(s.stride_length));
+  per_leg(y, "swing_duration", s.swing_duration, number);
+  per_leg(y, "foot_clearance", s.foot_clearance, number);
+  per_leg(y, "short_liftoffs", s.short_liftoffs, integer);
+  line("phase_error_max", num(s.phase_error_max));
+  line("cost_of_transport", num(s.cost_of_transport));
+  line("speed_fluctuation", num(s.speed_fluctuation));
+  line("forward_window_fraction", num(s.forward_window_fraction));
   y << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
 }

@@ -17,8 +17,9 @@ sim::Summary sample_summary() {
   s.duration = 20.0;
   s.steady_speed = 0.1 + 0.2;  // 0.30000000000000004: needs all 17 digits to read back
   s.distance = 1.0 / 3.0;
-  s.torso_ax_rms = 123456.789e-3;
-  s.grf_mean = {0.25, 0.5, 1e-5, 0.0};
+  s.cost_of_transport = 123456.789e-3;
+  s.swing_duration = {0.25, 0.5, 1e-5, 0.0};
+  s.short_liftoffs = {0, 3, 1, 7};
   s.gait.phase_offset = {0.25, 0.75, 0.0, 0.5};
   return s;
 }
@@ -32,11 +33,22 @@ TEST(SummaryWriter, AnyScenarioNameAndEveryNumberReadBackExactly) {
     EXPECT_EQ(y["scenario"].as<std::string>(), name) << text;
     EXPECT_EQ(y["steady_speed"].as<double>(), 0.1 + 0.2);
     EXPECT_EQ(y["distance"].as<double>(), 1.0 / 3.0);
-    EXPECT_EQ(y["torso_ax_rms"].as<double>(), 123456.789e-3);
-    EXPECT_EQ(y["grf_mean"]["LH"].as<double>(), 1e-5);
+    EXPECT_EQ(y["cost_of_transport"].as<double>(), 123456.789e-3);
+    EXPECT_EQ(y["swing_duration"]["LH"].as<double>(), 1e-5);
+    EXPECT_EQ(y["short_liftoffs"]["RH"].as<int>(), 7);
     EXPECT_EQ(y["phase_offset"]["RF"].as<double>(), 0.75);
     EXPECT_FALSE(y["fell"].as<bool>());
   }
+}
+
+TEST(SummaryWriter, HasTheContractKeys) {
+  const YAML::Node y = YAML::Load(format_summary("walk", sample_summary()));
+  for (const char* key :
+       {"steady_speed", "stride_length", "cost_of_transport", "cycle", "survived_fraction",
+        "phase_error_max", "speed_fluctuation", "forward_window_fraction"})
+    EXPECT_TRUE(y[key].IsScalar()) << key;
+  for (const char* key : {"swing_duration", "foot_clearance", "short_liftoffs"})
+    for (const char* leg : {"LF", "RF", "LH", "RH"}) EXPECT_TRUE(y[key][leg].IsScalar()) << key;
 }
 
 // A second, independent reader, when the machine has one (PyYAML; not a dependency of felis).
