@@ -10,7 +10,8 @@ felis_library(felis_scenarios
 
 # `felis optimize` (engine/optimize underneath) and `felis validate`, which knows every file kind.
 felis_library(felis_optimize_command
-  SOURCES optimize_loader.cpp optimize_command.cpp episode_objective.cpp validate_command.cpp
+  SOURCES optimize_loader.cpp optimize_terms_loader.cpp optimize_command.cpp episode_objective.cpp
+          scenario_instances.cpp machine_description.cpp validate_command.cpp
   DEPS felis_scenarios felis_optimize)
 
 add_executable(felis main.cpp)
@@ -27,3 +28,10 @@ felis_test(scenarios_figures_test SOURCES run_outputs_test.cpp figures_command_t
 
 felis_test(optimize_command_test SOURCES optimize_loader_test.cpp optimize_command_test.cpp
            DEPS felis_optimize_command)
+
+# Issue 14's done-when on the committed gait search: threads 1 = threads 2 = kill -9 + --resume.
+add_test(NAME optimize_gait_threads_and_resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/optimize_gait_resume_test.sh $<TARGET_FILE:felis>
+                 ${CMAKE_CURRENT_BINARY_DIR}/optimize_gait_resume
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(optimize_gait_threads_and_resume PROPERTIES PROCESSORS 2 TIMEOUT 300)

@@ -1,26 +1,76 @@
-// The optimiser's objective for the simulated cat: one scenario, one episode per evaluation.
-// The controller parameters are the parameter file's, with the free ones set from x (in the
-// file's order); the scenario's own `controller.params` is replaced, so every scenario of an
-// optimisation shares one parameter set (the paper's headline: only the CPG input differs).
+// The optimiser's objectives for the simulated cat. Every candidate runs every scenario of the
+// optimise file under every start-condition variant (ScenarioInstances):
+//  - PaperObjective (`objective: paper`): F1 and F2 of eqs 28-33, combined over the scenarios by
+//    `aggregate` (sum | worst) and over the variants by `variant_aggregate` (worst | mean);
+//  - GaitObjective (`objective: gait`): the gait terms (engine/sim/gait_terms.hpp) over the
+//    episodes' summaries, summed into one cost (CMA-ES) or grouped into objectives with the
+//    constraint terms added to each (NSGA-II), with the measures the terms read reported beside.
 #pragma once
 
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/optimize/aggregate_objective.hpp"
 #include "engine/optimize/objective.hpp"
-#include "scenarios/parameter_file.hpp"
-#include "scenarios/scenario_spec.hpp"
+#include "engine/sim/episode.hpp"
+#include "engine/sim/gait_terms.hpp"
+#include "scenarios/scenario_instances.hpp"
 
 namespace felis::scenarios {
 
-class EpisodeObjective final : public optimize::Objective {
+/// How the episodes of the variants of one scenario combine (`variant_aggregate`).
+enum class VariantAggregate {
+  worst,  ///< the largest cost (default): the search pays for robustness
+  mean    ///< the mean cost
+};
+
+/// Runs one episode of `instances` for candidate x (stop at a fall, as in the optimiser).
+sim::EpisodeResult run_candidate_episode(const ScenarioInstances& instances, std::size_t scenario,
+                                         std::size_t variant, const std::vector<double>& x);
+
+class PaperObjective final : public optimize::Objective {
  public:
-  // `scenario` must have a reflex controller; its duration and stop_on_fall are used as given.
-  EpisodeObjective(ScenarioSpec scenario, const ParameterFile& parameters);
-  std::size_t dimension() const override { return names_.size(); }
-  // (F1, F2) of one episode (eqs 28-29). Thread-safe: every call builds its own world.
-  std::array<double, 2> evaluate(const std::vector<double>& x) const override;
+  PaperObjective(std::shared_ptr<const ScenarioInstances> instances,
+                 optimize::Aggregate scenario_aggregate, VariantAggregate variant_aggregate);
+  std::size_t dimension() const override { return instances_->dimension(); }
+  /// (F1, F2). Thread-safe: every call builds its own worlds.
+  optimize::Evaluation evaluate(const std::vector<double>& x) const override;
 
  private:
-  ScenarioSpec scenario_;
-  std::vector<std::string> names_;
+  std::shared_ptr<const ScenarioInstances> instances_;
+  optimize::Aggregate scenario_aggregate_;
+  VariantAggregate variant_aggregate_;
+};
+
+class GaitObjective final : public optimize::Objective {
+ public:
+  /// `summed`: one objective "cost", the sum of every term (CMA-ES); otherwise one objective per
+  /// non-constraint term (named by its label), each plus the sum of the constraint terms.
+  GaitObjective(std::shared_ptr<const ScenarioInstances> instances,
+                std::vector<sim::GaitTerm> terms, VariantAggregate variant_aggregate, bool summed);
+  std::size_t dimension() const override { return instances_->dimension(); }
+  std::vector<std::string> objective_names() const override;
+  /// "<scenario>.<measure>" for every measure a term reads, of the first variant (the scenario
+  /// as written, unless the first variant changes it).
+  std::vector<std::string> measure_names() const override { return measure_names_; }
+  optimize::Evaluation evaluate(const std::vector<double>& x) const override;
+
+  /// The costs of every term for the given readings ([variant][scenario]), each combined over
+  /// the variants: what evaluate() sums or groups. For tests and reports.
+  std::vector<double> term_costs(const std::vector<std::vector<sim::GaitReading>>& readings) const;
+
+ private:
+  struct MeasureColumn {
+    std::size_t scenario;
+    sim::GaitTerm term;  // the term whose value is reported
+  };
+  std::shared_ptr<const ScenarioInstances> instances_;
+  std::vector<sim::GaitTerm> terms_;
+  VariantAggregate variant_aggregate_;
+  bool summed_;
+  std::vector<std::string> measure_names_;
+  std::vector<MeasureColumn> measure_columns_;
 };
 
 }  // namespace felis::scenarios

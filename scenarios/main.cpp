@@ -71,7 +71,8 @@ int main(int argc, char** argv) {
                     "Skip figures whose inputs are missing instead of failing");
   figures->add_flag("--no-video", figures_no_video, "Do not write the gait runs' videos");
 
-  CLI::App* optimize = app.add_subcommand("optimize", "NSGA-II over a parameter set (pagmo2)");
+  CLI::App* optimize =
+      app.add_subcommand("optimize", "NSGA-II or CMA-ES over a parameter set (pagmo2)");
   scenarios::OptimizeCommandOptions optimize_options;
   std::string optimize_file;
   optimize->add_option("file", optimize_file, "Optimisation YAML (configs/optimize.yaml)")

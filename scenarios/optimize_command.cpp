@@ -1,5 +1,7 @@
 #include "scenarios/optimize_command.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
@@ -14,6 +16,7 @@
 #include "engine/optimize/output_files.hpp"
 #include "scenarios/config/config_error.hpp"
 #include "scenarios/episode_objective.hpp"
+#include "scenarios/machine_description.hpp"
 #include "scenarios/pareto_record.hpp"
 
 namespace felis::scenarios {
@@ -26,16 +29,109 @@ std::string file_text(const std::filesystem::path& file) {
   return text.str();
 }
 
-std::string compromise_header(const OptimizeSpec& spec, const optimize::OptimizationResult& r) {
-  const auto& f = r.f[r.compromise];
-  return "felis optimize '" + spec.name + "' (" + spec.file.string() +
-         "): the compromise solution of the final Pareto front,\n"
-         "the front member closest to the ideal point once F1 and F2 are normalised to [0, 1]\n"
-         "over the front. F1 = " +
-         optimize::format_number(f[0]) + ", F2 = " + optimize::format_number(f[1]) +
-         ", generation " + std::to_string(r.generations_done) + ", seed " +
-         std::to_string(spec.settings.seed) + ", population " +
-         std::to_string(spec.settings.population) + ".";
+std::string algorithm_word(const OptimizeSpec& spec) {
+  return spec.algorithm == SearchAlgorithm::cmaes ? "cmaes" : "nsga2";
+}
+
+// The command that reproduces the run (threads and --mpi never change the result).
+std::string reproducing_command(const OptimizeSpec& spec) {
+  std::string command = "felis optimize " + spec.file.string();
+  for (const std::string& set : spec.overrides) command += " --set " + set;
+  return command;
+}
+
+std::string values_text(const OptimizeSpec& spec, const optimize::Objective& objective,
+                        const optimize::Evaluation& values) {
+  std::vector<std::string> names = objective.objective_names();
+  for (const std::string& name : objective.measure_names()) names.push_back(name);
+  std::string text;
+  for (std::size_t k = 0; k < names.size() && k < values.size(); ++k)
+    text += (k ? ", " : "") + names[k] + " = " + optimize::format_number(values[k]);
+  (void)spec;
+  return text;
+}
+
+std::string answer_header(const OptimizeSpec& spec, const optimize::Objective& objective,
+                          const optimize::OptimizationResult& r) {
+  const unsigned population =
+      spec.algorithm == SearchAlgorithm::cmaes
+          ? optimize::cmaes_population(spec.cmaes, spec.free_parameters.size())
+          : spec.settings.population;
+  const unsigned seed =
+      spec.algorithm == SearchAlgorithm::cmaes ? spec.cmaes.seed : spec.settings.seed;
+  std::string header = "Made by: " + reproducing_command(spec) +
+                       "\n(any --threads, with or without --mpi: the same bytes)\n";
+  if (spec.algorithm == SearchAlgorithm::cmaes) {
+    header += "felis optimize '" + spec.name +
+              "': CMA-ES, the best candidate evaluated in the whole run.\n";
+  } else {
+    header += "felis optimize '" + spec.name +
+              "': NSGA-II, the compromise solution of the final Pareto front,\n"
+              "the front member closest to the ideal point once the objectives are normalised "
+              "to [0, 1]\nover the front.\n";
+  }
+  header += values_text(spec, objective, r.best_values) + "\nGeneration " +
+            std::to_string(r.generations_done) + ", seed " + std::to_string(seed) +
+            ", population " + std::to_string(population) +
+            ".\nWall time and machine: run.yaml in the run's output folder (results/optimization/" +
+            spec.name + "/ by default).";
+  return header;
+}
+
+// The run's record beside its outputs: what made it, how long it took, where.
+std::string run_record(const OptimizeSpec& spec, const optimize::OptimizationResult& r,
+                       const std::string& evaluator) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "command" << YAML::Value << reproducing_command(spec);
+  out << YAML::Key << "algorithm" << YAML::Value << algorithm_word(spec);
+  out << YAML::Key << "generations_done" << YAML::Value << r.generations_done;
+  out << YAML::Key << "evaluations_this_process" << YAML::Value << r.evaluations;
+  out << YAML::Key << "wall_seconds_this_process" << YAML::Value
+      << optimize::format_number(r.seconds);
+  out << YAML::Key << "evaluator" << YAML::Value << evaluator;
+  out << YAML::Key << "machine" << YAML::Value << machine_description();
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+// A scenario as written, with its free keys set to x's values, its model path made relative to
+// `folder` and its controller parameters pointed at `parameters` (best.yaml).
+std::string best_scenario_text(const OptimizeSpec& spec, std::size_t scenario,
+                               const std::vector<double>& x, const std::filesystem::path& folder,
+                               const std::filesystem::path& parameters) {
+  const std::filesystem::path source = spec.scenario_files[scenario];
+  YAML::Node root = YAML::LoadFile(source.string());
+  const std::filesystem::path base = std::filesystem::absolute(source).parent_path();
+  const std::filesystem::path at = std::filesystem::absolute(folder);
+  root["model"] =
+      (base / root["model"].as<std::string>()).lexically_normal().lexically_relative(at).string();
+  root["controller"]["params"] =
+      std::filesystem::absolute(parameters).lexically_normal().lexically_relative(at).string();
+  for (const std::string& set : spec.instances->free_key_overrides(scenario, x)) {
+    const std::string key = set.substr(0, set.find('='));
+    const std::string value = set.substr(set.find('=') + 1);
+    YAML::Node node = root;
+    std::size_t begin = 0;
+    // Walk down to the key's map, then set the scalar (exact, shortest round-trip text).
+    std::vector<YAML::Node> path{root};
+    while (true) {
+      const std::size_t dot = key.find('.', begin);
+      const std::string part = key.substr(begin, dot == std::string::npos ? dot : dot - begin);
+      if (dot == std::string::npos) {
+        path.back()[part] = value;
+        break;
+      }
+      path.push_back(path.back()[part]);
+      begin = dot + 1;
+    }
+  }
+  YAML::Emitter out;
+  out << root;
+  return "# " + spec.scenario_files[scenario].filename().string() + " with the values found by " +
+         reproducing_command(spec) +
+         "\n# (its free keys set, its controller parameters = the run's best.yaml)\n" +
+         out.c_str() + "\n";
 }
 
 }  // namespace
@@ -44,10 +140,11 @@ std::unique_ptr<optimize::Objective> make_objective(const OptimizeSpec& spec) {
   if (spec.problem == OptimizeProblem::zdt1) {
     return std::make_unique<optimize::Zdt1Objective>(spec.zdt1_dimension);
   }
-  std::vector<std::shared_ptr<const optimize::Objective>> parts;
-  for (const ScenarioSpec& scenario : spec.scenarios)
-    parts.push_back(std::make_shared<EpisodeObjective>(scenario, spec.parameter_file));
-  return std::make_unique<optimize::AggregateObjective>(std::move(parts), spec.aggregate);
+  if (spec.objective == ObjectiveKind::gait) {
+    return std::make_unique<GaitObjective>(spec.instances, spec.terms, spec.variant_aggregate,
+                                           spec.algorithm == SearchAlgorithm::cmaes);
+  }
+  return std::make_unique<PaperObjective>(spec.instances, spec.aggregate, spec.variant_aggregate);
 }
 
 std::string problem_signature(const OptimizeSpec& spec) {
@@ -57,20 +154,41 @@ std::string problem_signature(const OptimizeSpec& spec) {
     return text + "zdt1_dimension " + std::to_string(spec.zdt1_dimension) + "\n";
   }
   text += "duration " + optimize::format_number(spec.duration) + "\naggregate " +
-          (spec.aggregate == optimize::Aggregate::sum ? "sum" : "worst") + "\n";
+          (spec.aggregate == optimize::Aggregate::sum ? "sum" : "worst") + "\nvariant_aggregate " +
+          (spec.variant_aggregate == VariantAggregate::worst ? "worst" : "mean") + "\nobjective " +
+          (spec.objective == ObjectiveKind::gait ? "gait" : "paper") + "\n";
+  for (const sim::GaitTerm& t : spec.terms) {
+    text += "term " + t.label + " " + sim::gait_measure_name(t.measure) + " " +
+            optimize::format_number(t.lower) + " " + optimize::format_number(t.upper) + " " +
+            optimize::format_number(t.tolerance) + " " + optimize::format_number(t.weight) + " " +
+            (t.constraint ? "constraint" : "objective") + " " + std::to_string(t.faster) + " " +
+            std::to_string(t.slower) + " " + optimize::format_number(t.factor);
+    for (std::size_t s : t.scenarios) text += " " + std::to_string(s);
+    text += "\n";
+  }
+  for (const auto& variant : spec.variants) {
+    text += "variant";
+    for (const std::string& set : variant) text += " " + set;
+    text += "\n";
+  }
+  for (const FreeScenarioKey& key : spec.free_keys) text += "free " + key.name + "\n";
   text += "parameters " + spec.parameter_path.string() + "\n" + file_text(spec.parameter_path);
+  if (!spec.start_from.empty())
+    text += "start_from " + spec.start_from.string() + "\n" + file_text(spec.start_from);
   for (const auto& scenario : spec.scenario_files) {
     text += "scenario " + scenario.string() + "\n" + file_text(scenario);
   }
   return text;
 }
 
-std::string format_best_parameters(const OptimizeSpec& spec,
+std::string format_best_parameters(const OptimizeSpec& spec, const optimize::Objective& objective,
                                    const optimize::OptimizationResult& result) {
-  const std::vector<double>& x = result.x[result.compromise];
-  const std::string header = compromise_header(spec, result);
+  const std::vector<double>& x = result.best_x;
+  const std::string header = answer_header(spec, objective, result);
   if (spec.problem == OptimizeProblem::episodes) {
-    return format_parameter_file(spec.parameter_file, x, header);
+    const std::vector<double> parameters(
+        x.begin(), x.end() - static_cast<std::ptrdiff_t>(spec.free_keys.size()));
+    return format_parameter_file(spec.parameter_file, parameters, header);
   }
   std::string yaml;
   std::istringstream lines(header);
@@ -117,7 +235,13 @@ OptimizeCommandResult run_on_threads_or_coordinator(const OptimizeCommandOptions
                          "rank 0 evaluates on its own threads\n";
   }
   try {
-    out.result = optimize::run_nsga2(*objective, spec.free_parameters, spec.settings, run);
+    if (spec.algorithm == SearchAlgorithm::cmaes) {
+      optimize::CmaesSettings settings = spec.cmaes;
+      settings.threads = options.threads;
+      out.result = optimize::run_cmaes(*objective, spec.free_parameters, settings, run);
+    } else {
+      out.result = optimize::run_nsga2(*objective, spec.free_parameters, spec.settings, run);
+    }
   } catch (const optimize::MpiTornDown& e) {
     const std::string message = std::string(e.what()) + ". Every finished generation is in " +
                                 (out.out_dir / "checkpoint.bin").string() +
@@ -127,10 +251,25 @@ OptimizeCommandResult run_on_threads_or_coordinator(const OptimizeCommandOptions
     std::ofstream(out.out_dir / "optimize.log", std::ios::app) << "stopped: " << message << "\n";
     throw std::runtime_error(message);
   }
-  optimize::write_file_atomically(out.out_dir / "best.yaml",
-                                  format_best_parameters(spec, out.result));
+  const std::filesystem::path best = out.out_dir / "best.yaml";
+  optimize::write_file_atomically(best, format_best_parameters(spec, *objective, out.result));
+  if (spec.problem == OptimizeProblem::episodes && !spec.free_keys.empty()) {
+    const std::filesystem::path folder = out.out_dir / "best_scenarios";
+    for (std::size_t s = 0; s < spec.scenario_files.size(); ++s) {
+      optimize::write_file_atomically(folder / (spec.instances->scenario_name(s) + ".yaml"),
+                                      best_scenario_text(spec, s, out.result.best_x, folder, best));
+    }
+  }
+  optimize::write_file_atomically(
+      out.out_dir / "run.yaml",
+      run_record(spec, out.result,
+                 run.evaluator ? run.evaluator->description()
+                               : "threads " + std::to_string(options.threads)));
   // Fig. 4 of this run: the fronts of up to five generations, first to last.
-  if (const auto record = find_optimization_record(out.out_dir))
+  const bool paper_front =
+      spec.algorithm == SearchAlgorithm::nsga2 &&
+      (spec.problem == OptimizeProblem::zdt1 || spec.objective == ObjectiveKind::paper);
+  if (const auto record = paper_front ? find_optimization_record(out.out_dir) : std::nullopt)
     write_pareto_figure(*record, 5, out.out_dir / "plot", out.out_dir / "pareto.png");
   if (mpi_evaluator && options.progress) {
     const auto& counts = mpi_evaluator->evaluations_per_rank();

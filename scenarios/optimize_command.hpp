@@ -1,8 +1,9 @@
-// `felis optimize OPT.yaml [--out DIR] [--threads N] [--resume] [--mpi] [--set k=v]`: NSGA-II over
-// a parameter set (engine/optimize), each individual evaluated on the file's scenarios. Writes
-// generations/gen_NNNN.csv, pareto.csv, best.yaml, optimize.log, checkpoint.bin into the output
-// folder (default results/optimization/<name>/). Details: docs/optimize.md; --mpi (under
-// mpirun): docs/cluster.md.
+// `felis optimize OPT.yaml [--out DIR] [--threads N] [--resume] [--mpi] [--set k=v]`: NSGA-II or
+// CMA-ES over a parameter set and free scenario keys (engine/optimize), each candidate evaluated
+// on the file's scenarios and variants. Writes generations/gen_NNNN.csv, progress.csv, pareto.csv,
+// best.yaml, best_scenarios/ (when scenario keys are free), run.yaml, optimize.log and
+// checkpoint.bin into the output folder (default results/optimization/<name>/). Details:
+// docs/optimize.md; --mpi (under mpirun): docs/cluster.md.
 #pragma once
 
 #include <filesystem>
@@ -38,13 +39,15 @@ struct OptimizeCommandResult {
 /// The objective a spec describes: ZDT1, or the episodes on its scenarios (aggregated).
 std::unique_ptr<optimize::Objective> make_objective(const OptimizeSpec& spec);
 
-/// Text a resume must agree with beyond the NSGA-II settings: problem, duration, aggregate and
-/// the full text of the parameter set and of every scenario file.
+/// Text a resume must agree with beyond the algorithm's settings: problem, duration, aggregates,
+/// objective and terms, variants, free keys, and the full text of the parameter set, start_from
+/// and every scenario file.
 std::string problem_signature(const OptimizeSpec& spec);
 
-/// best.yaml: the compromise individual in the parameter-file format (problem: zdt1: a
-/// `parameters:` map of x1..xn in the same format).
-std::string format_best_parameters(const OptimizeSpec& spec,
+/// best.yaml: the answer (NSGA-II's compromise, CMA-ES's best) in the parameter-file format
+/// (problem: zdt1: a `parameters:` map of x1..xn in the same format), with a header that names
+/// the command that reproduces it.
+std::string format_best_parameters(const OptimizeSpec& spec, const optimize::Objective& objective,
                                    const optimize::OptimizationResult& result);
 
 /// Loads the file, runs (or resumes) the optimisation and writes every output. Throws

@@ -112,3 +112,96 @@ TEST(LoadOptimizeSpec, ConfigErrorsCarryFileLineColumn) {
 
 }  // namespace
 }  // namespace felis::scenarios
+
+namespace felis::scenarios {
+namespace {
+
+// A gait search over the committed gait scenarios (absolute paths: the file lives in /tmp).
+std::string gait_file(const std::string& extra, const std::string& algorithm = "cmaes") {
+  const std::string configs = kConfigs.string();
+  return "name: gait_test\nalgorithm: " + algorithm +
+         "\nobjective: gait\npopulation: 8\ngenerations: 2\nseed: 3\nduration: 0.3\n"
+         "scenarios: [" +
+         configs + "/walk.yaml, " + configs +
+         "/trot.yaml]\n"
+         "parameters: " +
+         configs + "/params/optimized.yaml\n" + extra;
+}
+
+const std::string kTerms =
+    "terms:\n"
+    "  - {measure: survival}\n"
+    "  - {measure: steady_speed, scenarios: [walk], band: [0.3, 0.8], tolerance: 0.01}\n"
+    "  - {measure: speed_order, faster: trot, slower: walk, factor: 1.25, weight: 50}\n";
+
+TEST(LoadOptimizeSpec, ReadsACmaesGaitSearch) {
+  const fs::path file = write_config(
+      "gait.yaml", gait_file("cmaes: {sigma0: 0.05, restarts: ipop, max_restarts: 3}\n"
+                             "variants: [{start.drop_height: 0.005}, {terrain.friction: 0.7}]\n"
+                             "variant_aggregate: mean\n"
+                             "free: {walk.controller.cpg.period: [0.8, 1.3]}\n" +
+                             kTerms));
+  const OptimizeSpec spec = load_optimize_spec(file);
+  EXPECT_EQ(spec.algorithm, SearchAlgorithm::cmaes);
+  EXPECT_EQ(spec.objective, ObjectiveKind::gait);
+  EXPECT_EQ(spec.cmaes.population, 8u);
+  EXPECT_DOUBLE_EQ(spec.cmaes.sigma0, 0.05);
+  EXPECT_EQ(spec.cmaes.restarts, optimize::CmaesRestarts::ipop);
+  EXPECT_EQ(spec.cmaes.max_restarts, 3u);
+  EXPECT_EQ(spec.variant_aggregate, VariantAggregate::mean);
+  ASSERT_EQ(spec.variants.size(), 2u);
+  EXPECT_EQ(spec.variants[1], std::vector<std::string>{"terrain.friction=0.7"});
+  ASSERT_EQ(spec.terms.size(), 3u);
+  // survival's defaults: band [0, 0], weight 100.
+  EXPECT_EQ(spec.terms[0].measure, sim::GaitMeasure::survival);
+  EXPECT_DOUBLE_EQ(spec.terms[0].weight, 100.0);
+  EXPECT_EQ(spec.terms[1].scenarios, std::vector<std::size_t>{0});
+  EXPECT_DOUBLE_EQ(spec.terms[1].lower, 0.3);
+  EXPECT_DOUBLE_EQ(spec.terms[1].upper, 0.8);
+  EXPECT_DOUBLE_EQ(spec.terms[1].tolerance, 0.01);
+  EXPECT_EQ(spec.terms[2].faster, 1u);
+  EXPECT_EQ(spec.terms[2].slower, 0u);
+  EXPECT_EQ(spec.terms[2].label, "speed_order[trot>walk]");
+  // The free key comes after the parameter file's free parameters, starting at walk.yaml's value.
+  ASSERT_EQ(spec.free_keys.size(), 1u);
+  const optimize::FreeParameter& period = spec.free_parameters.back();
+  EXPECT_EQ(period.name, "walk.controller.cpg.period");
+  EXPECT_DOUBLE_EQ(period.lower, 0.8);
+  EXPECT_DOUBLE_EQ(period.upper, 1.3);
+  EXPECT_DOUBLE_EQ(period.value, spec.scenarios[0].controller.cpg.period);
+  EXPECT_EQ(spec.instances->dimension(), spec.free_parameters.size());
+}
+
+TEST(LoadOptimizeSpec, GaitSearchMistakesAreRefusedAtTheirPlace) {
+  struct Case {
+    std::string name, text, expected;
+  };
+  const std::vector<Case> cases{
+      {"algorithm", gait_file(kTerms, "cmaess"), ":2:12: error: "},
+      {"cmaes_paper",
+       gait_file("").substr(0, gait_file("").find("objective: gait")) + "objective: paper\n" +
+           gait_file("").substr(gait_file("").find("objective: gait") + 16),
+       "error: cmaes minimises one objective; objective: paper has two (F1, F2)"},
+      {"free_key", gait_file("free: {walk.controller.cpg.periodd: [0.8, 1.3]}\n" + kTerms),
+       ":10:37: error: free key 'walk.controller.cpg.periodd' does not apply to"},
+      {"free_scenario", gait_file("free: {gallop.controller.cpg.period: [0.8, 1.3]}\n" + kTerms),
+       ":10:38: error: no scenario named 'gallop'"},
+      {"inverted_band", gait_file("terms:\n  - {measure: steady_speed, band: [0.8, 0.3]}\n"),
+       ":11:35: error: inverted band [0.8, 0.3]"},
+      {"negative_weight", gait_file("terms:\n  - {measure: survival, weight: -1}\n"),
+       ":11:33: error: expected a weight >= 0, got -1"},
+      {"band_needed", gait_file("terms:\n  - {measure: steady_speed}\n"),
+       "error: measure steady_speed needs a target"},
+      {"nsga2_one_objective", gait_file("terms:\n  - {measure: survival}\n", "nsga2"),
+       "error: nsga2 needs at least two terms with role: objective"},
+  };
+  for (const Case& c : cases) {
+    const fs::path file = write_config(c.name + ".yaml", c.text);
+    const std::string error = error_of(file);
+    EXPECT_EQ(error.rfind(file.string(), 0), 0u) << c.name << ": " << error;
+    EXPECT_NE(error.find(c.expected), std::string::npos) << c.name << ": " << error;
+  }
+}
+
+}  // namespace
+}  // namespace felis::scenarios

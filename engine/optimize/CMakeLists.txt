@@ -1,6 +1,6 @@
-# engine/optimize: NSGA-II (pagmo2) over an abstract two-objective problem; a deterministic
-# parallel batch evaluator; per-generation outputs, checkpoints and exact resume.
-# Only this folder includes pagmo, and only in nsga2_runner.cpp (slow headers).
+# engine/optimize: NSGA-II and CMA-ES (pagmo2) over an abstract problem; a deterministic parallel
+# batch evaluator; per-generation outputs, checkpoints and exact resume.
+# Only this folder includes pagmo, and only in nsga2_runner.cpp and cmaes_runner.cpp (slow headers).
 find_package(pagmo 2.18 REQUIRED)
 
 # MPI (`felis optimize --mpi`, docs/cluster.md) is optional: without it, mpi_unavailable.cpp
@@ -21,7 +21,8 @@ endif()
 
 felis_library(felis_optimize
   SOURCES objective.cpp analytic_objectives.cpp aggregate_objective.cpp parallel_evaluator.cpp
-          evaluation_journal.cpp pareto_front.cpp output_files.cpp nsga2_runner.cpp
+          batch_evaluator.cpp evaluation_journal.cpp pareto_front.cpp output_files.cpp
+          search_run.cpp nsga2_runner.cpp cmaes_runner.cpp
           ${felis_mpi_sources}
   DEPS felis_common Threads::Threads)
 target_link_libraries(felis_optimize PRIVATE Pagmo::pagmo)
@@ -32,7 +33,7 @@ endif()
 felis_test(optimize_test
   SOURCES analytic_objectives_test.cpp aggregate_objective_test.cpp parallel_evaluator_test.cpp
           evaluation_journal_test.cpp pareto_front_test.cpp output_files_test.cpp
-          nsga2_runner_test.cpp
+          nsga2_runner_test.cpp cmaes_runner_test.cpp
   DEPS felis_optimize)
 
 # The MPI tests launch mpirun (3 ranks on any machine: --oversubscribe; CI runs as root:

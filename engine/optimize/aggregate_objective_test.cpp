@@ -15,10 +15,10 @@ class ConstantObjective : public Objective {
   ConstantObjective(double f1, double f2, std::size_t dimension = 1)
       : f_{f1, f2}, dimension_(dimension) {}
   std::size_t dimension() const override { return dimension_; }
-  std::array<double, 2> evaluate(const std::vector<double>&) const override { return f_; }
+  Evaluation evaluate(const std::vector<double>&) const override { return f_; }
 
  private:
-  std::array<double, 2> f_;
+  Evaluation f_;
   std::size_t dimension_;
 };
 
@@ -54,6 +54,11 @@ TEST(AggregateObjective, RejectsEmptyAndMismatchedParts) {
   EXPECT_THROW(AggregateObjective({}, Aggregate::sum), std::invalid_argument);
   EXPECT_THROW(AggregateObjective({std::make_shared<ConstantObjective>(0, 0, 1),
                                    std::make_shared<ConstantObjective>(0, 0, 2)},
+                                  Aggregate::sum),
+               std::invalid_argument);
+  // A one-objective part beside a two-objective one.
+  EXPECT_THROW(AggregateObjective({std::make_shared<ConstantObjective>(0, 0, 1),
+                                   std::make_shared<SphereObjective>(1)},
                                   Aggregate::sum),
                std::invalid_argument);
 }

@@ -1,9 +1,10 @@
-// Analytic two-objective test problems with known Pareto fronts, for testing the machinery and for
-// `problem: zdt1` runs of `felis optimize` that need no simulator.
+// Analytic test problems with known answers, for testing the machinery and for `problem: zdt1`
+// runs of `felis optimize` that need no simulator: two-objective problems with known Pareto
+// fronts, and single-objective ones with a known minimum (for CMA-ES).
 #pragma once
 
-#include <array>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "engine/optimize/objective.hpp"
@@ -18,7 +19,7 @@ class Zdt1Objective : public Objective {
   /// dimension >= 2 (throws std::invalid_argument otherwise).
   explicit Zdt1Objective(std::size_t dimension);
   std::size_t dimension() const override { return dimension_; }
-  std::array<double, 2> evaluate(const std::vector<double>& x) const override;
+  Evaluation evaluate(const std::vector<double>& x) const override;
   /// The search space: n parameters x1..xn on [0, 1].
   std::vector<FreeParameter> parameters() const;
 
@@ -31,7 +32,36 @@ class Zdt1Objective : public Objective {
 class SchafferObjective : public Objective {
  public:
   std::size_t dimension() const override { return 1; }
-  std::array<double, 2> evaluate(const std::vector<double>& x) const override;
+  Evaluation evaluate(const std::vector<double>& x) const override;
+};
+
+/// A single-objective problem, f(x) on the box [lower, upper]^n, named "cost".
+class ScalarTestObjective : public Objective {
+ public:
+  ScalarTestObjective(std::size_t dimension, double lower, double upper);
+  std::size_t dimension() const override { return dimension_; }
+  std::vector<std::string> objective_names() const override { return {"cost"}; }
+  /// The search space x1..xn on [lower, upper], each starting at `start`.
+  std::vector<FreeParameter> parameters(double start) const;
+
+ protected:
+  std::size_t dimension_;
+  double lower_, upper_;
+};
+
+/// The sphere f = sum x_i^2 on [-5, 5]^n: minimum 0 at x = 0.
+class SphereObjective final : public ScalarTestObjective {
+ public:
+  explicit SphereObjective(std::size_t dimension) : ScalarTestObjective(dimension, -5.0, 5.0) {}
+  Evaluation evaluate(const std::vector<double>& x) const override;
+};
+
+/// Rosenbrock's f = sum_{i<n} 100 (x_{i+1} - x_i^2)^2 + (1 - x_i)^2 on [-5, 5]^n: minimum 0 at
+/// x = (1, ..., 1), at the end of a curved valley (it needs the covariance to be learnt).
+class RosenbrockObjective final : public ScalarTestObjective {
+ public:
+  explicit RosenbrockObjective(std::size_t dimension) : ScalarTestObjective(dimension, -5.0, 5.0) {}
+  Evaluation evaluate(const std::vector<double>& x) const override;
 };
 
 }  // namespace felis::optimize

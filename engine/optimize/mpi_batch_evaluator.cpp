@@ -95,13 +95,13 @@ void MpiBatchEvaluator::evaluate(const Objective&, const std::vector<std::vector
     if (envelope.tag == kResult) {
       const std::vector<double> result = receive_doubles(envelope);
       const std::size_t index = static_cast<std::size_t>(result.at(0));
-      if (result.size() != 3 || index >= count)
+      if (result.size() < 2 || index >= count)
         throw MpiFailure("rank " + std::to_string(r) + " sent a malformed result");
       --in_flight[r];
       --outstanding;
       ++evaluations_[r];
       feed(envelope.source);  // first: the rank works while done() writes the journal
-      done(index, {result[1], result[2]});
+      done(index, Evaluation(result.begin() + 1, result.end()));
     } else if (envelope.tag == kFailure) {
       const std::string text = receive_text(envelope);
       char* end = nullptr;

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/optimize/batch_evaluator.hpp"
 #include "engine/optimize/mpi_world.hpp"
-#include "engine/optimize/nsga2_runner.hpp"
 
 namespace felis::optimize {
 

@@ -17,6 +17,7 @@
 #include "engine/optimize/analytic_objectives.hpp"
 #include "engine/optimize/mpi_worker.hpp"
 #include "engine/optimize/nsga2_runner.hpp"
+#include "engine/optimize/search_run.hpp"
 
 namespace felis::optimize {
 namespace {
@@ -30,7 +31,7 @@ MpiBatchEvaluator* g_evaluator = nullptr;
 class MixedObjective : public Objective {
  public:
   std::size_t dimension() const override { return 3; }
-  std::array<double, 2> evaluate(const std::vector<double>& x) const override {
+  Evaluation evaluate(const std::vector<double>& x) const override {
     if (x[0] < 1.0) return zdt1_.evaluate(x);
     if (x[0] < 2.0) {
       std::this_thread::sleep_for(std::chrono::duration<double>(x[1]));
@@ -45,11 +46,11 @@ class MixedObjective : public Objective {
 
 // Collects done(i, f) calls, checking each index comes once.
 struct Collected {
-  std::vector<std::array<double, 2>> f;
+  std::vector<Evaluation> f;
   std::vector<int> calls;
   explicit Collected(std::size_t n) : f(n), calls(n, 0) {}
   BatchEvaluator::ResultSink sink() {
-    return [this](std::size_t i, const std::array<double, 2>& value) {
+    return [this](std::size_t i, const Evaluation& value) {
       std::lock_guard<std::mutex> lock(mutex);
       f.at(i) = value;
       ++calls.at(i);
@@ -108,7 +109,7 @@ TEST(MpiBatchEvaluator, ASlowEvaluationDoesNotHoldUpTheOthers) {
   Collected collected(xs.size());
   g_evaluator->evaluate(MixedObjective(), xs, collected.sink());
   const auto after = g_evaluator->evaluations_per_rank();
-  EXPECT_EQ(collected.f[0], (std::array<double, 2>{0.5, 7.0}));
+  EXPECT_EQ(collected.f[0], (Evaluation{0.5, 7.0}));
   EXPECT_EQ(after[1] - before[1] + after[2] - before[2], xs.size());
   EXPECT_LE(after[1] - before[1], 3u);
 }

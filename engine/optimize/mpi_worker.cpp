@@ -22,7 +22,7 @@ struct Job {
   std::vector<double> x;
 };
 
-// What a finished job sends back: kResult {index, F1, F2} or kFailure "<index> <what>".
+// What a finished job sends back: kResult {index, values...} or kFailure "<index> <what>".
 struct Outcome {
   int tag = kResult;
   std::vector<double> result;
@@ -80,8 +80,10 @@ class EvaluationPool {
       }
       Outcome outcome;
       try {
-        const std::array<double, 2> f = objective_.evaluate(job.x);
-        outcome.result = {job.index, f[0], f[1]};
+        const Evaluation values = objective_.evaluate(job.x);
+        outcome.result.reserve(values.size() + 1);
+        outcome.result.push_back(job.index);
+        outcome.result.insert(outcome.result.end(), values.begin(), values.end());
       } catch (const std::exception& e) {
         outcome.tag = kFailure;
         outcome.failure = std::to_string(static_cast<long long>(job.index)) + " " + e.what();

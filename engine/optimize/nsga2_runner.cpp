@@ -1,13 +1,12 @@
-// The one file of felis that includes pagmo (its headers take seconds to compile).
+// NSGA-II through pagmo2 (pagmo's headers are slow to compile: only this file and
+// cmaes_runner.cpp include them).
 #include "engine/optimize/nsga2_runner.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
+#include <boost/serialization/map.hpp>
+#include <boost/serialization/vector.hpp>
 #include <cmath>
-#include <cstdio>
-#include <fstream>
-#include <limits>
+#include <map>
 #include <pagmo/algorithms/nsga2.hpp>
 #include <pagmo/bfe.hpp>
 #include <pagmo/population.hpp>
@@ -18,93 +17,90 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "engine/optimize/evaluation_journal.hpp"
 #include "engine/optimize/output_files.hpp"
-#include "engine/optimize/parallel_evaluator.hpp"
+#include "engine/optimize/pagmo_checkpoint.hpp"
 #include "engine/optimize/pareto_front.hpp"
 
 namespace felis::optimize::detail {
 
-// A non-finite objective (e.g. a simulation that blew up) ranks behind every finite one.
-inline std::array<double, 2> finite_or_worst(const std::array<double, 2>& f) {
-  constexpr double worst = std::numeric_limits<double>::max();
-  return {std::isfinite(f[0]) ? f[0] : worst, std::isfinite(f[1]) ? f[1] : worst};
-}
-
-// The default batch evaluator: a ParallelEvaluator's threads on this process.
-class ThreadBatchEvaluator final : public BatchEvaluator {
- public:
-  explicit ThreadBatchEvaluator(unsigned threads) : evaluator_(threads) {}
-  void evaluate(const Objective& objective, const std::vector<std::vector<double>>& xs,
-                const ResultSink& done) override {
-    evaluator_.run(xs.size(), [&](std::size_t i) { done(i, objective.evaluate(xs[i])); });
-  }
-  std::string description() const override {
-    return "threads " + std::to_string(evaluator_.threads());
-  }
-
- private:
-  ParallelEvaluator evaluator_;
-};
-
-// The pagmo user-defined problem: our Objective behind pagmo's interface. Only the bounds are
+// The pagmo user-defined problem: our Objective behind pagmo's interface (its objectives only;
+// the measures travel beside, in EvaluationStore). Only the bounds and the objective count are
 // serialised; the objective pointer is re-attached after a checkpoint is loaded.
 struct ObjectiveProblem {
   const Objective* objective = nullptr;
   pagmo::vector_double lower, upper;
+  pagmo::vector_double::size_type objectives = 2;
 
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
-    const std::array<double, 2> f = finite_or_worst(objective->evaluate(x));
-    return {f[0], f[1]};
+    const Evaluation f = finite_or_worst(objective->evaluate(x), objectives);
+    return pagmo::vector_double(f.begin(), f.begin() + static_cast<std::ptrdiff_t>(objectives));
   }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
     return {lower, upper};
   }
-  pagmo::vector_double::size_type get_nobj() const { return 2; }
+  pagmo::vector_double::size_type get_nobj() const { return objectives; }
   // Objective::evaluate is thread-safe, so one problem object serves every thread.
   pagmo::thread_safety get_thread_safety() const { return pagmo::thread_safety::constant; }
   std::string get_name() const { return "felis objective"; }
   template <typename Archive>
   void serialize(Archive& archive, unsigned) {
-    pagmo::detail::archive(archive, lower, upper);
+    pagmo::detail::archive(archive, lower, upper, objectives);
   }
 };
 
-// The batch fitness evaluator: a BatchEvaluator (threads or MPI), results by index; evaluations
-// already in the journal (a generation interrupted by a kill) are answered from it. Not
-// serialised (the pointers are set again after a load). The name predates the MPI evaluator and
-// is kept: pagmo stores it in checkpoint.bin.
+// Every value (objectives and measures) of the evaluations of a run, by exact x: what the
+// generation files report for each member of a population.
+class EvaluationStore {
+ public:
+  void put(const std::vector<double>& x, const Evaluation& values) { values_[x] = values; }
+  const Evaluation& at(const std::vector<double>& x) const {
+    const auto it = values_.find(x);
+    if (it == values_.end()) throw std::logic_error("EvaluationStore: x never evaluated");
+    return it->second;
+  }
+  // Keeps only the members of `population` (after each generation).
+  void keep_only(const std::vector<pagmo::vector_double>& population) {
+    std::map<std::vector<double>, Evaluation> kept;
+    for (const auto& x : population) kept[x] = at(x);
+    values_ = std::move(kept);
+  }
+  template <typename Archive>
+  void serialize(Archive& archive, unsigned) {
+    archive& values_;
+  }
+
+ private:
+  std::map<std::vector<double>, Evaluation> values_;
+};
+
+// The batch fitness evaluator: a BatchEvaluator (threads or MPI) through the journal (a
+// generation interrupted by a kill is answered from it). Not serialised (the pointers are set
+// again after a load). The name predates the MPI evaluator and is kept: pagmo stores it in
+// checkpoint.bin.
 struct JournalledThreadBfe {
   BatchEvaluator* evaluator = nullptr;
   EvaluationJournal* journal = nullptr;
   std::atomic<unsigned long long>* computed = nullptr;
+  EvaluationStore* store = nullptr;
 
   pagmo::vector_double operator()(const pagmo::problem& problem,
                                   const pagmo::vector_double& batch) const {
     const std::size_t dimension = problem.get_nx();
     const std::size_t count = batch.size() / dimension;
-    pagmo::vector_double fitness(count * 2);
-    std::vector<std::vector<double>> pending_x;
-    std::vector<std::size_t> pending_index;
+    const ObjectiveProblem& udp = *problem.extract<ObjectiveProblem>();
+    std::vector<std::vector<double>> xs;
     for (std::size_t i = 0; i < count; ++i) {
-      std::vector<double> x(batch.begin() + static_cast<std::ptrdiff_t>(i * dimension),
-                            batch.begin() + static_cast<std::ptrdiff_t>((i + 1) * dimension));
-      if (const auto recorded = journal->find(x)) {
-        fitness[i * 2] = (*recorded)[0];
-        fitness[i * 2 + 1] = (*recorded)[1];
-      } else {
-        pending_x.push_back(std::move(x));
-        pending_index.push_back(i);
-      }
+      xs.emplace_back(batch.begin() + static_cast<std::ptrdiff_t>(i * dimension),
+                      batch.begin() + static_cast<std::ptrdiff_t>((i + 1) * dimension));
     }
-    const Objective& objective = *problem.extract<ObjectiveProblem>()->objective;
-    evaluator->evaluate(objective, pending_x, [&](std::size_t k, const std::array<double, 2>& raw) {
-      const std::array<double, 2> f = finite_or_worst(raw);
-      journal->append(pending_x[k], f);
-      computed->fetch_add(1);
-      fitness[pending_index[k] * 2] = f[0];
-      fitness[pending_index[k] * 2 + 1] = f[1];
-    });
+    const std::vector<Evaluation> values =
+        evaluate_journalled(*udp.objective, *evaluator, *journal, xs, *computed);
+    pagmo::vector_double fitness;
+    for (std::size_t i = 0; i < count; ++i) {
+      store->put(xs[i], values[i]);
+      fitness.insert(fitness.end(), values[i].begin(),
+                     values[i].begin() + static_cast<std::ptrdiff_t>(udp.objectives));
+    }
     problem.increment_fevals(count);  // as pagmo's own evaluators: one per individual
     return fitness;
   }
@@ -120,28 +116,15 @@ PAGMO_S11N_PROBLEM_EXPORT(felis::optimize::detail::ObjectiveProblem)
 PAGMO_S11N_BFE_EXPORT(felis::optimize::detail::JournalledThreadBfe)
 
 namespace felis::optimize {
-
-BatchEvaluator::~BatchEvaluator() = default;
-
 namespace {
 
-constexpr const char* kCheckpointMagic = "felis-optimize-checkpoint-1";
-
-struct RunFiles {
-  std::filesystem::path checkpoint, journal, generations, pareto, log;
-  explicit RunFiles(const std::filesystem::path& out)
-      : checkpoint(out / "checkpoint.bin"),
-        journal(out / "evaluations.journal"),
-        generations(out / "generations"),
-        pareto(out / "pareto.csv"),
-        log(out / "optimize.log") {}
-};
+constexpr const char* kCheckpointMagic = "felis-optimize-nsga2-checkpoint-2";
 
 // Everything a resume must agree with (generations and threads may change).
 std::string run_signature(const Nsga2Settings& s, const std::vector<FreeParameter>& parameters,
-                          const std::string& extra) {
+                          const Objective& objective, const std::string& extra) {
   std::ostringstream text;
-  text << "population " << s.population << "\nseed " << s.seed << "\ncrossover "
+  text << "algorithm nsga2\npopulation " << s.population << "\nseed " << s.seed << "\ncrossover "
        << format_number(s.crossover_probability) << " "
        << format_number(s.crossover_distribution_index) << "\nmutation "
        << format_number(s.mutation_probability) << " "
@@ -153,11 +136,11 @@ std::string run_signature(const Nsga2Settings& s, const std::vector<FreeParamete
     if (s.initial_spread > 0.0) text << " " << format_number(p.value);
     text << "\n";
   }
-  text << extra;
+  text << objective_signature(objective) << extra;
   return text.str();
 }
 
-// The initial decision vectors of Nsga2Settings::initial_spread > 0: the file's values first, then
+// The initial decision vectors of Nsga2Settings::initial_spread > 0: the start values first, then
 // values scattered around them, deterministic in the seed.
 std::vector<pagmo::vector_double> initial_around_values(const Nsga2Settings& s,
                                                         const std::vector<FreeParameter>& params) {
@@ -175,130 +158,24 @@ std::vector<pagmo::vector_double> initial_around_values(const Nsga2Settings& s,
   return xs;
 }
 
-std::vector<std::array<double, 2>> objective_pairs(const pagmo::population& population) {
-  std::vector<std::array<double, 2>> f;
-  for (const pagmo::vector_double& fitness : population.get_f())
-    f.push_back({fitness[0], fitness[1]});
-  return f;
+// The values of every member of the population, in population order.
+std::vector<Evaluation> population_values(const pagmo::population& population,
+                                          const detail::EvaluationStore& store) {
+  std::vector<Evaluation> values;
+  for (const auto& x : population.get_x()) values.push_back(store.at(x));
+  return values;
 }
 
-void save_checkpoint(const RunFiles& files, const std::string& signature, unsigned generation,
-                     const pagmo::nsga2& algorithm, const pagmo::population& population) {
-  std::ostringstream buffer;
-  {
-    boost::archive::binary_oarchive archive(buffer);
-    const std::string magic = kCheckpointMagic;
-    archive << magic << signature << generation << algorithm << population;
+// What the progress line shows: the lowest value of each objective over the population, and
+// the measures of the member with the lowest first objective.
+Evaluation best_for_progress(const std::vector<Evaluation>& values, std::size_t objectives) {
+  const std::size_t leader = order_by_first_objective(values).front();
+  Evaluation best = values[leader];
+  for (const Evaluation& v : values) {
+    for (std::size_t k = 0; k < objectives; ++k) best[k] = std::min(best[k], v[k]);
   }
-  write_file_atomically(files.checkpoint, buffer.str());
+  return best;
 }
-
-void load_checkpoint(const RunFiles& files, const std::string& signature, unsigned& generation,
-                     pagmo::nsga2& algorithm, pagmo::population& population) {
-  std::ifstream in(files.checkpoint, std::ios::binary);
-  std::ostringstream content;
-  content << in.rdbuf();
-  std::istringstream buffer(content.str());
-  std::string magic, stored_signature;
-  try {
-    boost::archive::binary_iarchive archive(buffer);
-    archive >> magic;
-    if (magic != kCheckpointMagic) throw std::runtime_error("not a felis checkpoint");
-    archive >> stored_signature;
-    if (stored_signature != signature) {
-      throw std::invalid_argument(
-          "cannot resume: " + files.checkpoint.string() +
-          " was made with different settings (population, seed, crossover, mutation, parameter "
-          "set, scenarios or duration); run without --resume to start again");
-    }
-    archive >> generation >> algorithm >> population;
-  } catch (const boost::archive::archive_exception& e) {
-    throw std::runtime_error("cannot read checkpoint " + files.checkpoint.string() + ": " +
-                             e.what());
-  }
-}
-
-// Removes the files of an earlier run in the same folder (fresh start).
-void remove_previous_run(const RunFiles& files) {
-  std::filesystem::remove(files.checkpoint);
-  std::filesystem::remove(files.journal);
-  std::filesystem::remove(files.pareto);
-  std::filesystem::remove(files.log);
-  if (std::filesystem::is_directory(files.generations)) {
-    for (const auto& entry : std::filesystem::directory_iterator(files.generations)) {
-      const std::string name = entry.path().filename().string();
-      if (name.rfind("gen_", 0) == 0) std::filesystem::remove(entry.path());
-    }
-  }
-}
-
-// Removes the temporary files of atomic writes that a kill (kill -9, an MPI job torn down) cut
-// short: they are never read, but must not be mistaken for outputs.
-void remove_torn_temporaries(const std::filesystem::path& out_dir, const RunFiles& files) {
-  for (const std::filesystem::path& folder : {out_dir, files.generations}) {
-    if (!std::filesystem::is_directory(folder)) continue;
-    for (const auto& entry : std::filesystem::directory_iterator(folder)) {
-      if (entry.is_regular_file() && entry.path().extension() == ".tmp")
-        std::filesystem::remove(entry.path());
-    }
-  }
-}
-
-std::string format_duration(double seconds) {
-  if (!std::isfinite(seconds) || seconds < 0) return "?";
-  const long total = std::lround(seconds);
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%ld:%02ld:%02ld", total / 3600, (total / 60) % 60,
-                total % 60);
-  return buffer;
-}
-
-class ProgressReporter {
- public:
-  ProgressReporter(const RunOptions& options, const RunFiles& files, unsigned generations,
-                   unsigned population, const std::atomic<unsigned long long>& computed)
-      : stream_(options.progress),
-        log_(files.log, std::ios::app),
-        generations_(generations),
-        population_(population),
-        computed_(computed),
-        start_(std::chrono::steady_clock::now()) {}
-
-  void note(const std::string& line) {
-    log_ << line << "\n" << std::flush;
-    if (stream_) *stream_ << "felis optimize: " << line << "\n" << std::flush;
-  }
-
-  void generation_done(unsigned generation, const std::vector<std::array<double, 2>>& f) {
-    const double elapsed = seconds();
-    const double rate = elapsed > 0.0 ? static_cast<double>(computed_.load()) / elapsed : 0.0;
-    double best_f1 = f.front()[0], best_f2 = f.front()[1];
-    for (const auto& pair : f) {
-      best_f1 = std::min(best_f1, pair[0]);
-      best_f2 = std::min(best_f2, pair[1]);
-    }
-    const double remaining =
-        static_cast<double>(generations_ - std::min(generation, generations_)) * population_;
-    char line[256];
-    std::snprintf(line, sizeof line,
-                  "generation %u/%u | %.1f evaluations/s | best F1 %.6g F2 %.6g | ETA %s",
-                  generation, generations_, rate, best_f1, best_f2,
-                  format_duration(rate > 0.0 ? remaining / rate : -1.0).c_str());
-    note(line);
-  }
-
-  double seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
- private:
-  std::ostream* stream_;
-  std::ofstream log_;
-  unsigned generations_;
-  unsigned population_;
-  const std::atomic<unsigned long long>& computed_;
-  std::chrono::steady_clock::time_point start_;
-};
 
 }  // namespace
 
@@ -348,53 +225,76 @@ OptimizationResult run_nsga2(const Objective& objective,
                                 " differs from the " + std::to_string(parameters.size()) +
                                 " free parameters");
   }
+  const std::size_t objective_count = objective.objective_count();
+  if (objective_count < 2) {
+    throw std::invalid_argument("NSGA-II needs at least two objectives, the objective has " +
+                                std::to_string(objective_count) + ": use algorithm: cmaes");
+  }
   const RunFiles files(options.out_dir);
-  std::filesystem::create_directories(files.generations);
   const bool resuming = options.resume && std::filesystem::exists(files.checkpoint);
-  remove_torn_temporaries(options.out_dir, files);
-  if (!options.resume) remove_previous_run(files);
+  prepare_run_folder(options.out_dir, files, options.resume);
 
-  const std::string signature = run_signature(settings, parameters, options.signature);
-  std::vector<std::string> names;
-  for (const FreeParameter& p : parameters) names.push_back(p.name);
+  const std::string signature = run_signature(settings, parameters, objective, options.signature);
+  const std::vector<std::string> names = parameter_names(parameters);
+  const std::vector<std::string> value_names = optimize::value_names(objective);
 
-  detail::ThreadBatchEvaluator thread_evaluator(settings.threads);
+  ThreadBatchEvaluator thread_evaluator(settings.threads);
   BatchEvaluator& evaluator = options.evaluator ? *options.evaluator : thread_evaluator;
-  EvaluationJournal journal(files.journal, parameters.size(), options.resume);
+  EvaluationJournal journal(files.journal, parameters.size(), objective.value_count(),
+                            options.resume);
   std::atomic<unsigned long long> computed{0};
-  const detail::JournalledThreadBfe batch_evaluator{&evaluator, &journal, &computed};
-  ProgressReporter progress(options, files, settings.generations, settings.population, computed);
+  detail::EvaluationStore store;
+  const detail::JournalledThreadBfe batch_evaluator{&evaluator, &journal, &computed, &store};
+  ProgressReporter progress(options, files, settings.generations, value_names, objective_count,
+                            computed);
 
   auto finish_generation = [&](unsigned generation, const pagmo::nsga2& algorithm,
                                const pagmo::population& population) {
-    const auto f = objective_pairs(population);
-    write_file_atomically(
-        files.generations / generation_file_name(generation),
-        format_population_csv(names, population.get_x(), f, nondominated_ranks(f)));
-    save_checkpoint(files, signature, generation, algorithm, population);
+    store.keep_only(population.get_x());
+    const std::vector<Evaluation> values = population_values(population, store);
+    std::vector<std::vector<double>> f;
+    for (const auto& fitness : population.get_f()) f.push_back(fitness);
+    write_file_atomically(files.generations / generation_file_name(generation),
+                          format_population_csv(names, value_names, population.get_x(), values,
+                                                nondominated_ranks(f)));
+    const unsigned long long done =
+        static_cast<unsigned long long>(generation + 1) * settings.population;
+    const unsigned long long remaining =
+        static_cast<unsigned long long>(settings.generations -
+                                        std::min(generation, settings.generations)) *
+        settings.population;
+    progress.generation_done(generation, done, remaining,
+                             best_for_progress(values, objective_count));
+    detail::save_checkpoint(files.checkpoint, kCheckpointMagic, signature, [&](auto& archive) {
+      archive << generation << algorithm << population << store;
+    });
     journal.clear();  // every evaluation of this generation is now in the checkpoint
-    progress.generation_done(generation, f);
   };
 
   pagmo::nsga2 algorithm;
   pagmo::population population;
   unsigned generation = 0;
   if (resuming) {
-    load_checkpoint(files, signature, generation, algorithm, population);
+    detail::load_checkpoint(files.checkpoint, kCheckpointMagic, signature, [&](auto& archive) {
+      archive >> generation >> algorithm >> population >> store;
+    });
     population.get_problem().extract<detail::ObjectiveProblem>()->objective = &objective;
+    progress.keep_rows_up_to(generation);
     progress.note("resumed from " + files.checkpoint.string() + " after generation " +
                   std::to_string(generation) + " (" + std::to_string(journal.size()) +
                   " evaluations of the next one recorded)");
   } else {
-    progress.note("starting: population " + std::to_string(settings.population) + ", " +
+    progress.note("starting: NSGA-II, population " + std::to_string(settings.population) + ", " +
                   std::to_string(settings.generations) + " generations, seed " +
                   std::to_string(settings.seed) + ", " + std::to_string(parameters.size()) +
-                  " free parameters, " + evaluator.description() +
+                  " free parameters, " + std::to_string(objective_count) + " objectives, " +
+                  evaluator.description() +
                   (journal.size() ? ", " + std::to_string(journal.size()) +
                                         " evaluations recorded before a kill"
                                   : std::string()));
     detail::ObjectiveProblem udp;
     udp.objective = &objective;
+    udp.objectives = objective_count;
     for (const FreeParameter& p : parameters) {
       udp.lower.push_back(p.lower);
       udp.upper.push_back(p.upper);
@@ -406,8 +306,11 @@ OptimizationResult run_nsga2(const Objective& objective,
       for (const auto& x : xs) flat.insert(flat.end(), x.begin(), x.end());
       const pagmo::vector_double f = pagmo::bfe(batch_evaluator)(problem, flat);
       population = pagmo::population(problem, 0u, settings.seed);
-      for (std::size_t i = 0; i < xs.size(); ++i)
-        population.push_back(xs[i], pagmo::vector_double(f.begin() + 2 * i, f.begin() + 2 * i + 2));
+      const auto n = static_cast<std::ptrdiff_t>(objective_count);
+      for (std::size_t i = 0; i < xs.size(); ++i) {
+        const auto first = f.begin() + static_cast<std::ptrdiff_t>(i) * n;
+        population.push_back(xs[i], pagmo::vector_double(first, first + n));
+      }
     } else {
       population = pagmo::population(pagmo::problem(udp), pagmo::bfe(batch_evaluator),
                                      settings.population, settings.seed);
@@ -428,15 +331,20 @@ OptimizationResult run_nsga2(const Objective& objective,
 
   OptimizationResult result;
   result.x = population.get_x();
-  result.f = objective_pairs(population);
-  result.rank = nondominated_ranks(result.f);
-  result.pareto = pareto_indices(result.f);
-  result.compromise = compromise_index(result.f, result.pareto);
+  result.values = population_values(population, store);
+  result.objectives = objective_count;
+  const std::vector<std::vector<double>> f = result.objective_vectors();
+  result.rank = nondominated_ranks(f);
+  result.pareto = pareto_indices(f);
+  result.compromise = compromise_index(f, result.pareto);
+  result.best_x = result.x[result.compromise];
+  result.best_values = result.values[result.compromise];
   result.generations_done = generation;
   result.evaluations = computed.load();
   result.seconds = progress.seconds();
   write_file_atomically(
-      files.pareto, format_population_csv(names, result.x, result.f, result.rank, result.pareto));
+      files.pareto, format_population_csv(names, value_names, result.x, result.values, result.rank,
+                                          result.pareto));
   progress.note("done: " + std::to_string(result.pareto.size()) + " solutions on the front, " +
                 std::to_string(result.evaluations) + " evaluations in " +
                 format_duration(result.seconds) + " -> " + files.pareto.string());

@@ -1,9 +1,6 @@
 #include "engine/optimize/nsga2_runner.hpp"
 
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -14,30 +11,22 @@
 
 #include "engine/optimize/analytic_objectives.hpp"
 #include "engine/optimize/output_files.hpp"
+#include "engine/optimize/run_test_support.hpp"
 
 namespace felis::optimize {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 fs::path fresh_folder(const std::string& name) {
-  const fs::path folder = fs::temp_directory_path() / "felis_nsga2_test" / name;
-  fs::remove_all(folder);
-  return folder;
+  return fresh_test_folder("felis_nsga2_test", name);
 }
 
 // ZDT1 that takes a while per evaluation, so that a kill lands mid-run.
 class SlowZdt1 : public Zdt1Objective {
  public:
   explicit SlowZdt1(std::size_t dimension) : Zdt1Objective(dimension) {}
-  std::array<double, 2> evaluate(const std::vector<double>& x) const override {
+  Evaluation evaluate(const std::vector<double>& x) const override {
     std::this_thread::sleep_for(std::chrono::milliseconds(15));
     return Zdt1Objective::evaluate(x);
   }
@@ -61,32 +50,12 @@ OptimizationResult run_in(const fs::path& folder, const Objective& objective,
   return run_nsga2(objective, parameters, settings, options);
 }
 
-// Runs a resumable run in a child process and SIGKILLs it once `trigger` returns true (polled)
-// or after the child ends on its own.
+// Runs a resumable run in a child process and SIGKILLs it once `trigger` returns true.
 template <typename Trigger>
 void run_child_and_kill(const fs::path& folder, const Objective& objective,
                         const std::vector<FreeParameter>& parameters, const Nsga2Settings& settings,
                         Trigger trigger) {
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    try {
-      run_in(folder, objective, parameters, settings, /*resume=*/true);
-    } catch (...) {
-      _exit(3);
-    }
-    _exit(0);
-  }
-  int status = 0;
-  while (waitpid(child, &status, WNOHANG) == 0) {
-    if (trigger()) {
-      kill(child, SIGKILL);
-      waitpid(child, &status, 0);
-      return;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "child run failed";
+  run_in_child_and_kill([&] { run_in(folder, objective, parameters, settings, true); }, trigger);
 }
 
 TEST(SettingsProblem, ExplainsPopulationsPagmoRefuses) {
@@ -135,8 +104,8 @@ TEST(RunNsga2, WritesEveryGenerationParetoAndCheckpoint) {
   for (std::size_t i : result.pareto) {
     EXPECT_EQ(result.rank[i], 0u);
     const auto f = zdt1.evaluate(result.x[i]);
-    EXPECT_EQ(f[0], result.f[i][0]);
-    EXPECT_EQ(f[1], result.f[i][1]);
+    EXPECT_EQ(f[0], result.values[i][0]);
+    EXPECT_EQ(f[1], result.values[i][1]);
   }
 }
 
@@ -259,8 +228,8 @@ TEST(RunNsga2, FindsTheKnownZdt1Front) {
       run_in(fresh_folder("zdt1_front"), zdt1, zdt1.parameters(), settings);
   double f1_min = 1.0, f1_max = 0.0;
   for (std::size_t i : result.pareto) {
-    const double f1 = result.f[i][0];
-    EXPECT_LT(result.f[i][1] - (1.0 - std::sqrt(f1)), 0.05) << "f1 = " << f1;
+    const double f1 = result.values[i][0];
+    EXPECT_LT(result.values[i][1] - (1.0 - std::sqrt(f1)), 0.05) << "f1 = " << f1;
     f1_min = std::min(f1_min, f1);
     f1_max = std::max(f1_max, f1);
   }
@@ -317,22 +286,6 @@ TEST(RunNsga2, TemporariesOfAKilledWriteAreRemoved) {
 
 namespace felis::optimize {
 namespace {
-
-// Rows of a gen_NNNN.csv as numbers (header dropped).
-std::vector<std::vector<double>> read_rows(const fs::path& file) {
-  std::istringstream text(read(file));
-  std::string line;
-  std::getline(text, line);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(text, line)) {
-    std::vector<double> row;
-    std::istringstream cells(line);
-    std::string cell;
-    while (std::getline(cells, cell, ',')) row.push_back(std::stod(cell));
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 TEST(RunNsga2, InitialSpreadStartsAtTheFileValues) {
   const Zdt1Objective zdt1(4);

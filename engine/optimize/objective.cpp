@@ -4,4 +4,8 @@ namespace felis::optimize {
 
 Objective::~Objective() = default;
 
+std::vector<std::string> Objective::objective_names() const { return {"F1", "F2"}; }
+
+std::vector<std::string> Objective::measure_names() const { return {}; }
+
 }  // namespace felis::optimize

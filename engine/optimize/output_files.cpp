@@ -25,8 +25,9 @@ std::string format_number(double value) {
 }
 
 std::string format_population_csv(const std::vector<std::string>& names,
+                                  const std::vector<std::string>& value_names,
                                   const std::vector<std::vector<double>>& x,
-                                  const std::vector<std::array<double, 2>>& f,
+                                  const std::vector<std::vector<double>>& values,
                                   const std::vector<std::size_t>& rank,
                                   const std::vector<std::size_t>& rows) {
   std::vector<std::size_t> order = rows;
@@ -36,12 +37,13 @@ std::string format_population_csv(const std::vector<std::string>& names,
   }
   std::string csv = "index";
   for (const std::string& name : names) csv += "," + name;
-  csv += ",F1,F2,rank\n";
+  for (const std::string& name : value_names) csv += "," + name;
+  csv += ",rank\n";
   for (std::size_t i : order) {
     csv += std::to_string(i);
     for (double value : x[i]) csv += "," + format_number(value);
-    csv += "," + format_number(f[i][0]) + "," + format_number(f[i][1]) + "," +
-           std::to_string(rank[i]) + "\n";
+    for (double value : values[i]) csv += "," + format_number(value);
+    csv += "," + std::to_string(rank[i]) + "\n";
   }
   return csv;
 }

@@ -1,7 +1,6 @@
 // The optimiser's files: atomic writes and the CSV tables (generations/gen_NNNN.csv, pareto.csv).
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -21,11 +20,13 @@ std::string generation_file_name(unsigned generation);
 std::string format_number(double value);
 
 /// One row per individual, in population order:
-///   index,<name_1>,...,<name_n>,F1,F2,rank
-/// `rows` selects and orders the individuals written (all of them when empty).
+///   index,<name_1>,...,<name_n>,<value_name_1>,...,<value_name_m>,rank
+/// (the values: the objectives, e.g. F1,F2 or cost, then the measures). `rows` selects and orders
+/// the individuals written (all of them when empty).
 std::string format_population_csv(const std::vector<std::string>& names,
+                                  const std::vector<std::string>& value_names,
                                   const std::vector<std::vector<double>>& x,
-                                  const std::vector<std::array<double, 2>>& f,
+                                  const std::vector<std::vector<double>>& values,
                                   const std::vector<std::size_t>& rank,
                                   const std::vector<std::size_t>& rows = {});
 

@@ -31,7 +31,7 @@ TEST(GenerationFileName, FourDigits) {
 }
 
 TEST(FormatPopulationCsv, HeaderNamesThenRows) {
-  const std::string csv = format_population_csv({"a", "b"}, {{0.5, 1.0}, {0.25, 2.0}},
+  const std::string csv = format_population_csv({"a", "b"}, {"F1", "F2"}, {{0.5, 1.0}, {0.25, 2.0}},
                                                 {{1.0, 2.0}, {3.0, 0.5}}, {0, 1});
   EXPECT_EQ(csv,
             "index,a,b,F1,F2,rank\n"
@@ -40,9 +40,15 @@ TEST(FormatPopulationCsv, HeaderNamesThenRows) {
 }
 
 TEST(FormatPopulationCsv, SelectedRowsInGivenOrder) {
-  const std::string csv = format_population_csv({"a"}, {{1.0}, {2.0}, {3.0}},
+  const std::string csv = format_population_csv({"a"}, {"F1", "F2"}, {{1.0}, {2.0}, {3.0}},
                                                 {{1, 1}, {2, 2}, {3, 3}}, {0, 1, 2}, {2, 0});
   EXPECT_EQ(csv, "index,a,F1,F2,rank\n2,3,3,3,2\n0,1,1,1,0\n");
+}
+
+TEST(FormatPopulationCsv, OneObjectiveAndMeasures) {
+  const std::string csv = format_population_csv({"a"}, {"cost", "walk.speed"}, {{1.0}, {2.0}},
+                                                {{4, 0.25}, {3, 0.5}}, {1, 0});
+  EXPECT_EQ(csv, "index,a,cost,walk.speed,rank\n0,1,4,0.25,1\n1,2,3,0.5,0\n");
 }
 
 TEST(WriteFileAtomically, CreatesFoldersAndReplacesContent) {

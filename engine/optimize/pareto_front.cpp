@@ -7,11 +7,16 @@
 
 namespace felis::optimize {
 
-bool dominates(const ObjectivePair& a, const ObjectivePair& b) {
-  return a[0] <= b[0] && a[1] <= b[1] && (a[0] < b[0] || a[1] < b[1]);
+bool dominates(const ObjectiveVector& a, const ObjectiveVector& b) {
+  bool better_somewhere = false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (a[k] > b[k]) return false;
+    if (a[k] < b[k]) better_somewhere = true;
+  }
+  return better_somewhere;
 }
 
-std::vector<std::size_t> nondominated_ranks(const std::vector<ObjectivePair>& f) {
+std::vector<std::size_t> nondominated_ranks(const std::vector<ObjectiveVector>& f) {
   const std::size_t n = f.size();
   std::vector<std::size_t> dominated_by_count(n, 0);
   std::vector<std::vector<std::size_t>> dominated_set(n);
@@ -41,24 +46,24 @@ std::vector<std::size_t> nondominated_ranks(const std::vector<ObjectivePair>& f)
   return rank;
 }
 
-std::vector<std::size_t> pareto_indices(const std::vector<ObjectivePair>& f) {
+std::vector<std::size_t> pareto_indices(const std::vector<ObjectiveVector>& f) {
   const std::vector<std::size_t> rank = nondominated_ranks(f);
   std::vector<std::size_t> front;
   for (std::size_t i = 0; i < f.size(); ++i) {
     if (rank[i] == 0) front.push_back(i);
   }
-  std::sort(front.begin(), front.end(), [&](std::size_t a, std::size_t b) {
-    return std::tie(f[a][0], f[a][1], a) < std::tie(f[b][0], f[b][1], b);
-  });
+  std::sort(front.begin(), front.end(),
+            [&](std::size_t a, std::size_t b) { return std::tie(f[a], a) < std::tie(f[b], b); });
   return front;
 }
 
-std::size_t compromise_index(const std::vector<ObjectivePair>& f,
+std::size_t compromise_index(const std::vector<ObjectiveVector>& f,
                              const std::vector<std::size_t>& candidates) {
   if (candidates.empty()) throw std::invalid_argument("compromise_index: no candidates");
-  ObjectivePair low{f[candidates[0]]}, high{f[candidates[0]]};
+  ObjectiveVector low{f[candidates[0]]}, high{f[candidates[0]]};
+  const std::size_t objectives = low.size();
   for (std::size_t i : candidates) {
-    for (std::size_t k = 0; k < 2; ++k) {
+    for (std::size_t k = 0; k < objectives; ++k) {
       low[k] = std::min(low[k], f[i][k]);
       high[k] = std::max(high[k], f[i][k]);
     }
@@ -67,7 +72,7 @@ std::size_t compromise_index(const std::vector<ObjectivePair>& f,
   double best_distance = std::numeric_limits<double>::infinity();
   for (std::size_t i : candidates) {
     double squared = 0.0;
-    for (std::size_t k = 0; k < 2; ++k) {
+    for (std::size_t k = 0; k < objectives; ++k) {
       const double span = high[k] - low[k];
       const double normalised = span > 0.0 ? (f[i][k] - low[k]) / span : 0.0;
       squared += normalised * normalised;
