@@ -1,71 +1,8 @@
-# gait_search.py generation 8, candidate 10: done-when cost 1.908
-# slow t=12.0 v=0.026 sf=1.00 ph=0.28,0.78,0.50 err=0.03
-# slow@0.012 t=12.0 v=0.027 sf=1.00 ph=0.28,0.78,0.50 err=0.03
-# trot t=12.0 v=0.048 sf=1.52 ph=0.41,0.91,0.49 err=0.09
-# trot@0.012 t=12.0 v=0.045 sf=1.53 ph=0.40,0.85,0.45 err=0.15
-# walk t=12.0 v=0.033 sf=0.93 ph=0.28,0.76,0.48 err=0.03
-# walk@0.012 t=12.0 v=0.035 sf=0.97 ph=0.28,0.77,0.48 err=0.03
-# CPG period_walk: 1.0687595505686596
-# CPG period_slow: 1.0
-# CPG period_trot: 0.6572527514883985
-# gait_search.py generation 64, candidate 14: done-when cost 3.632
-# slow t=12.0 v=0.019 sf=0.92 ph=0.31,0.80,0.49 err=0.06
-# slow@0.012 t=12.0 v=0.023 sf=0.92 ph=0.30,0.81,0.49 err=0.06
-# trot t=12.0 v=0.031 sf=1.59 ph=0.44,0.01,0.48 err=0.06
-# trot@0.012 t=12.0 v=0.032 sf=1.59 ph=0.48,0.03,0.46 err=0.04
-# walk t=12.0 v=0.024 sf=0.93 ph=0.32,0.83,0.50 err=0.08
-# walk@0.012 t=12.0 v=0.024 sf=0.94 ph=0.31,0.82,0.48 err=0.07
-# CPG period_walk: 1.0633211639824223
-# CPG period_slow: 1.090020714671743
-# CPG period_trot: 0.6299096500008996
-# gait_search.py generation 18, candidate 10: done-when cost 0.000
-# trot t=10.0 v=0.057 sf=1.68 ph=0.46,0.97,0.50 err=0.04
-# trot@0.012 t=10.0 v=0.052 sf=1.68 ph=0.44,0.94,0.49 err=0.06
-# gait_search.py generation 54, candidate 7: done-when cost 3.960
-# trot t=10.0 v=0.199 sf=1.69 ph=0.24,0.74,0.50 err=0.26
-# trot@0.012 t=10.0 v=0.201 sf=1.68 ph=0.24,0.74,0.51 err=0.26
-# gait_search.py generation 19, candidate 5: done-when cost 15.815
-# slow t=12.0 v=0.007 sf=0.72 ph=0.31,0.80,0.48 err=0.06
-# slow@0.012 t=12.0 v=0.006 sf=0.76 ph=0.32,0.81,0.54 err=0.07
-# trot t=12.0 v=0.052 sf=0.85 ph=0.06,0.40,0.33 err=0.44
-# trot@0.012 t=12.0 v=0.056 sf=1.46 ph=0.08,0.48,0.36 err=0.48
-# walk t=12.0 v=0.031 sf=1.13 ph=0.24,0.56,0.52 err=0.19
-# walk@0.012 t=12.0 v=0.049 sf=1.08 ph=0.11,0.57,0.45 err=0.18
-# CPG period_walk: 0.8798827087427811
-# CPG period_slow: 1.3032232534764956
-# CPG period_trot: 0.593315288848654
-# Walking study, part 3: the fifth-lowest F1 of round 4's final generation: walks 20 s (1.02 m,
-# phases within 0.13) but the slow walk falls at 9.0 s and the trot at 2.8 s.
-#
-# Format: under `parameters`, one entry per field of felis::reflex::ControllerParams
-# (engine/reflex/controller_params.hpp; names from controller_parameter_table()):
-#   name: {value: V, range: [LO, HI], paper: P}
-#     value  the value used (here: the paper's optimised value where Table I prints one)
-#     range  present = free for the optimiser, with its search interval; absent = fixed
-#     paper  the value printed in Table I ("optimized value" column), kept even when it lies
-#            outside the printed range
-# Under `options`, one entry per interpretation option (controller_option_table()), first
-# choice listed in the comment = as printed.
-# Units: PF parameters phi/psi are dimensionless (eq 1: mu = (30 - phi)/30, w = psi/50).
-# Gains are per signal unit: force signals F per body weight (options.force_measure), length
-# signals l in metres of l_CE - l_opt (options.length_measure), l_off in the same unit as l.
-# Stimulations S are dimensionless in [0.01, 1]. Delays in seconds.
-#
-# Table I resolution (full reasoning: docs/model.md (Reflex laws)):
-#  - Rows printing two symbols with one value are ONE parameter (options.shared_table_rows: tied):
-#    the second symbol carries no range and copies the first at run time.
-#  - The 0.5-3.5 row printed "G_BFA^L, G_IP^L" in the force-gain block is G_BFA^F, G_IP^F (eqs 8-9).
-#  - "G_SE^{F,A}" (1-5) appears in no equation; eq 16 has G_SF^{F,A} F^A: it is that gain.
-#  - "C_BFP^SE" is C_BFP^s of eq 10.
-#  - "G_BFP^F" is printed twice: 3.5-8.5 (with G_VA^F) is the stance interlimb gain of eqs 10-11;
-#    0.1-1.0 (in the PF-gain block) is the swing local-force gain of eq 15 -> G_BFP_FS.
-#  - "G_EF^Y, G_EE^Y" is printed twice: the first (0.017) is the elbow, the second (0.095) the
-#    wrist pair G_WF^Y, G_WE^Y (the block otherwise follows shoulder, elbow, wrist).
-#  - G_BFA^y and G_IP^y (eqs 12-13) have no row. The paper counts 32 parameters (8 PF + 24 reflex)
-#    while Table I has 30 rows (8 PF + 22 reflex): the two missing reflex rows are taken to be these
-#    two, free in the range of their block (0.1-1.0), value = mid-range 0.55 (our choice).
-#    Free parameters below: 8 + 24 = 32.
-#  - psi_1^(F) = 1.32 lies outside its printed range 5-45: value kept, range widened to [1.0, 45.0].
+# study4's last search (g3b) result: the parameter set that issue #6 shipped as
+# configs/params/optimized.yaml (done-when cost 1.908; CPG periods walk 1.0687595505686596 s,
+# slow 1.0 s, trot 0.6572527514883985 s). Found by the (since removed) Python sep-CMA-ES of study4;
+# results/optimization/study4/README.md has the record. Kept as the frozen start and search space
+# of configs/optimize/gait_port.yaml, which reproduces the search inside `felis optimize`.
 parameters:
   # --- Pattern formation (eq 1) ---
   phi_1_H: {value: 15.987349872183525, range: [-10, 25], paper: 0.034}      # Table I, phi_1^(H)

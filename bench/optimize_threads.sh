@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The 2-thread speed-up of `felis optimize` (a benchmark, not a test: docs/optimize.md records
+# its figures). Runs the same short search with --threads 1 and --threads 2, checks that both
+# wrote the same best.yaml and prints each run's evaluations per second (run.yaml) and the ratio.
+#   bench/optimize_threads.sh [OPTIMISE_FILE] [--set k=v ...]
+# Default: configs/optimize/gait_port.yaml (CMA-ES on the gait objective), 2 generations of 16
+# candidates, 6 s episodes. Run it on an otherwise idle machine.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+file=${1:-configs/optimize/gait_port.yaml}
+shift || true
+sets=(--set generations=2 --set duration=6 "$@")
+felis=${FELIS:-build/felis}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+rate() {  # evaluations per second of one run folder
+  awk '/^evaluations_this_process:/ {e = $2} /^wall_seconds_this_process:/ {s = $2}
+       END {printf "%.3f", e / s}' "$1/run.yaml"
+}
+for threads in 1 2; do
+  "$felis" optimize "$file" "${sets[@]}" --threads "$threads" --out "$work/t$threads" \
+    2> "$work/t$threads.log"
+done
+cmp -s "$work/t1/best.yaml" "$work/t2/best.yaml" || { echo "best.yaml differs between 1 and 2 threads"; exit 1; }
+one=$(rate "$work/t1") two=$(rate "$work/t2")
+echo "file: $file ${sets[*]}"
+echo "threads_1_evaluations_per_s: $one"
+echo "threads_2_evaluations_per_s: $two"
+awk -v a="$one" -v b="$two" 'BEGIN {printf "speed_up_2_threads: %.3f\n", b / a}'
+echo "best.yaml identical: yes"
