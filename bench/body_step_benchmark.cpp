@@ -83,5 +83,3 @@ BENCHMARK(BM_FreeFallStep)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
 }  // namespace
 }  // namespace felis::bench
-
-BENCHMARK_MAIN();

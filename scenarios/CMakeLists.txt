@@ -3,7 +3,7 @@ add_subdirectory(config)
 
 felis_library(felis_scenarios
   SOURCES model_loader.cpp scenario_loader.cpp controller_factory.cpp summary_writer.cpp
-          runner.cpp bench_command.cpp muscle_loader.cpp parameter_file.cpp
+          runner.cpp bench_command.cpp bench_parts.cpp muscle_loader.cpp parameter_file.cpp
           muscle_bench_scenario.cpp
           run_outputs.cpp pareto_record.cpp figures_metrics.cpp figures_command.cpp
   DEPS felis_config felis_sim felis_render)

@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
 
   CLI::App* bench = app.add_subcommand("bench", "Measure simulation speed (prints YAML)");
   scenarios::BenchOptions bench_options;
-  std::string bench_scenario = "configs/stand.yaml";
+  std::string bench_scenario = "configs/walk.yaml";
   bench->add_option("--scenario", bench_scenario, "Scenario whose model/controller is measured")
       ->capture_default_str();
   bench->add_option("--steps", bench_options.steps, "Physics steps per timed run")

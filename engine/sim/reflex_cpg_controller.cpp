@@ -1,10 +1,10 @@
 #include "engine/sim/reflex_cpg_controller.hpp"
 
 namespace felis::sim {
-namespace {
 
-neural::PatternFormationParams with_table_timing(neural::PatternFormationParams p,
-                                                 const reflex::ControllerParams& r) {
+neural::PatternFormationParams pattern_params(const ReflexCpgSpec& spec) {
+  neural::PatternFormationParams p = spec.pattern;
+  const reflex::ControllerParams& r = spec.reflex;
   p.hindlimb.phi = {r.phi_1_H, r.phi_2_H};
   p.hindlimb.psi = {r.psi_1_H, r.psi_2_H};
   p.forelimb.phi = {r.phi_1_F, r.phi_2_F};
@@ -12,13 +12,11 @@ neural::PatternFormationParams with_table_timing(neural::PatternFormationParams 
   return p;
 }
 
-}  // namespace
-
 ReflexCpgController::ReflexCpgController(muscle::MuscleSetSpec muscles, const ReflexCpgSpec& spec)
     : MuscleDrivenController(std::move(muscles), spec.initial_stimulation),
       spec_(spec),
       rhythm_(spec.rhythm),
-      pattern_(with_table_timing(spec.pattern, spec.reflex)),
+      pattern_(pattern_params(spec)),
       stance_(spec.reflex, spec.body_weight),
       swing_gates_(spec.reflex) {
   for (int i = 0; i < muscle::kNumMuscles; ++i) {

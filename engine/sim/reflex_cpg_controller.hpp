@@ -23,10 +23,16 @@ struct ReflexCpgSpec {
   double initial_stimulation = 0.05;
 };
 
+// The PF parameters the controller runs: spec.pattern with phi/psi taken from spec.reflex.
+neural::PatternFormationParams pattern_params(const ReflexCpgSpec& spec);
+
 class ReflexCpgController final : public MuscleDrivenController {
  public:
   ReflexCpgController(muscle::MuscleSetSpec muscles, const ReflexCpgSpec& spec);
   const std::array<bool, 4>* stance_flags() const override { return &stance_.stance(); }
+  // The parts' state after the latest update (read by `felis bench` to replay each part alone).
+  const neural::RhythmGenerator& rhythm() const { return rhythm_; }
+  const reflex::ReflexInputs& reflex_inputs() const { return inputs_; }
 
  private:
   void compute_stimulations(const body::Sensors& sensors, double dt, Stimulations& out) override;
