@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace felis::neural {
 
@@ -50,35 +54,33 @@ constexpr HalfCentreState kAsymmetricStart{0.1, 0.0, 0.0, 0.0};
 
 }  // namespace
 
-RhythmGenerator::RhythmGenerator(const RhythmNetworkSpec& spec) : spec_(spec) {
-  if (!(spec_.time_scale > 0.0)) throw std::invalid_argument("RhythmGenerator: time_scale <= 0");
-  if (!(spec_.neuron.tau > 0.0) || !(spec_.neuron.T > 0.0))
-    throw std::invalid_argument("RhythmGenerator: tau and T must be > 0");
-  tau_ = spec_.neuron.tau / spec_.time_scale;
-  T_ = spec_.neuron.T / spec_.time_scale;
-  compute_free_limit_cycle();
-  reset();
-}
+// One period of the free half-centre's limit cycle, sampled every sample_dt from its upward zero
+// crossing of y_f - y_e; empty (period 0) when the neuron does not oscillate.
+struct FreeLimitCycle {
+  std::vector<HalfCentreState> samples;
+  double period = 0.0;
+  double sample_dt = 0.0;
+};
 
-void RhythmGenerator::compute_free_limit_cycle() {
+namespace {
+
+FreeLimitCycle compute_free_limit_cycle(const MatsuokaParams& neuron, double tau, double T) {
   // Integrate one free half-centre finely until transients have died, then record one period
   // between two upward zero crossings of y_f - y_e.
-  const double h = tau_ / 100.0;
-  const double settle_time = 60.0 * T_;  // adaptation transients decay with time constant ~T
-  const double record_limit = 40.0 * (T_ + tau_);
-  free_cycle_.clear();
-  free_period_ = 0.0;
-  cycle_sample_dt_ = h;
-  if (!matsuoka_oscillates(spec_.neuron)) return;  // no limit cycle: start at kAsymmetricStart
+  const double h = tau / 100.0;
+  const double settle_time = 60.0 * T;  // adaptation transients decay with time constant ~T
+  const double record_limit = 40.0 * (T + tau);
+  FreeLimitCycle cycle;
+  cycle.sample_dt = h;
+  if (!matsuoka_oscillates(neuron)) return cycle;  // no limit cycle: start at kAsymmetricStart
   HalfCentreState s = kAsymmetricStart;
   const auto advance = [&](HalfCentreState& x) {
-    const HalfCentreState k1 = half_centre_derivative(x, spec_.neuron, tau_, T_, 0.0, 0.0);
+    const HalfCentreState k1 = half_centre_derivative(x, neuron, tau, T, 0.0, 0.0);
     const HalfCentreState k2 =
-        half_centre_derivative(axpy(x, 0.5 * h, k1), spec_.neuron, tau_, T_, 0.0, 0.0);
+        half_centre_derivative(axpy(x, 0.5 * h, k1), neuron, tau, T, 0.0, 0.0);
     const HalfCentreState k3 =
-        half_centre_derivative(axpy(x, 0.5 * h, k2), spec_.neuron, tau_, T_, 0.0, 0.0);
-    const HalfCentreState k4 =
-        half_centre_derivative(axpy(x, h, k3), spec_.neuron, tau_, T_, 0.0, 0.0);
+        half_centre_derivative(axpy(x, 0.5 * h, k2), neuron, tau, T, 0.0, 0.0);
+    const HalfCentreState k4 = half_centre_derivative(axpy(x, h, k3), neuron, tau, T, 0.0, 0.0);
     x = rk4_combine(x, h, k1, k2, k3, k4);
   };
   for (double t = 0.0; t < settle_time; t += h) advance(s);
@@ -97,8 +99,8 @@ void RhythmGenerator::compute_free_limit_cycle() {
     }
     previous = now;
   }
-  if (!found) return;  // no oscillation: free_period_ stays 0
-  free_cycle_.push_back(s);
+  if (!found) return cycle;  // no oscillation: period stays 0
+  cycle.samples.push_back(s);
   previous = half_centre_output(s);
   t = 0.0;
   while (t < record_limit) {
@@ -106,21 +108,60 @@ void RhythmGenerator::compute_free_limit_cycle() {
     t += h;
     const double now = half_centre_output(s);
     if (previous <= 0.0 && now > 0.0) {
-      free_period_ = t;
-      return;
+      cycle.period = t;
+      return cycle;
     }
-    free_cycle_.push_back(s);
+    cycle.samples.push_back(s);
     previous = now;
   }
-  free_cycle_.clear();  // did not close a cycle: treat as not oscillating
+  cycle.samples.clear();  // did not close a cycle: treat as not oscillating
+  return cycle;
+}
+
+// The limit cycle depends only on the neuron and the scaled time constants, and every episode of
+// a scenario (an optimiser runs thousands) builds the same network: it is computed once per
+// process and shared. The cache is small (a few periods are used at a time) and thread-safe; the
+// values are the same whichever thread computes them.
+std::shared_ptr<const FreeLimitCycle> shared_free_limit_cycle(const MatsuokaParams& n, double tau,
+                                                              double T) {
+  using Key = std::array<double, 7>;
+  static std::mutex mutex;
+  static std::vector<std::pair<Key, std::shared_ptr<const FreeLimitCycle>>> cache;
+  constexpr std::size_t kMaxEntries = 16;
+  const Key key{n.tau, n.T, n.a, n.b, n.c, tau, T};
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& entry : cache)
+      if (entry.first == key) return entry.second;
+  }
+  auto cycle = std::make_shared<const FreeLimitCycle>(compute_free_limit_cycle(n, tau, T));
+  std::lock_guard<std::mutex> lock(mutex);
+  if (cache.size() >= kMaxEntries) cache.erase(cache.begin());
+  cache.emplace_back(key, cycle);
+  return cycle;
+}
+
+}  // namespace
+
+RhythmGenerator::RhythmGenerator(const RhythmNetworkSpec& spec) : spec_(spec) {
+  if (!(spec_.time_scale > 0.0)) throw std::invalid_argument("RhythmGenerator: time_scale <= 0");
+  if (!(spec_.neuron.tau > 0.0) || !(spec_.neuron.T > 0.0))
+    throw std::invalid_argument("RhythmGenerator: tau and T must be > 0");
+  tau_ = spec_.neuron.tau / spec_.time_scale;
+  T_ = spec_.neuron.T / spec_.time_scale;
+  free_cycle_ = shared_free_limit_cycle(spec_.neuron, tau_, T_);
+  free_period_ = free_cycle_->period;
+  cycle_sample_dt_ = free_cycle_->sample_dt;
+  reset();
 }
 
 HalfCentreState RhythmGenerator::free_limit_cycle_state(double phase) const {
-  if (free_cycle_.empty()) return kAsymmetricStart;
+  const std::vector<HalfCentreState>& samples = free_cycle_->samples;
+  if (samples.empty()) return kAsymmetricStart;
   const double wrapped = phase - std::floor(phase);
   const auto index =
       static_cast<std::size_t>(std::lround(wrapped * free_period_ / cycle_sample_dt_));
-  return free_cycle_[std::min(index, free_cycle_.size() - 1)];
+  return samples[std::min(index, samples.size() - 1)];
 }
 
 void RhythmGenerator::reset() {

@@ -16,7 +16,7 @@
 #pragma once
 
 #include <array>
-#include <vector>
+#include <memory>
 
 #include "engine/neural/legs.hpp"
 #include "engine/neural/rhythm_network_spec.hpp"
@@ -30,6 +30,8 @@ struct HalfCentreState {
   double v_flexor = 0.0;    // adaptation state of the flexor neuron
   double v_extensor = 0.0;  // adaptation state of the extensor neuron
 };
+
+struct FreeLimitCycle;  // rhythm_generator.cpp
 
 class RhythmGenerator {
  public:
@@ -62,7 +64,6 @@ class RhythmGenerator {
   using NetworkState = std::array<HalfCentreState, kNumLegs>;
   NetworkState derivative(const NetworkState& s, const std::array<double, kNumLegs>& g) const;
   void rk4_step(double h, const std::array<double, kNumLegs>& g);
-  void compute_free_limit_cycle();
 
   RhythmNetworkSpec spec_;
   double tau_ = 0.0;  // s, tau / time_scale
@@ -71,7 +72,8 @@ class RhythmGenerator {
   double time_ = 0.0;
   double free_period_ = 0.0;
   double cycle_sample_dt_ = 0.0;
-  std::vector<HalfCentreState> free_cycle_;  // one period, sampled every cycle_sample_dt_
+  // One period, sampled every cycle_sample_dt_; shared by every generator of the same neuron.
+  std::shared_ptr<const FreeLimitCycle> free_cycle_;
 };
 
 }  // namespace felis::neural

@@ -209,5 +209,38 @@ TEST(RhythmGenerator, OutputIsFlexorMinusExtensor) {
   }
 }
 
+// The free limit cycle is computed once per neuron and time scale and shared: generators built
+// in any order must each get their own neuron's cycle. Scaling time by 2 halves the sampled period
+// (the same orbit, every time constant halved); doubling the drive c doubles the orbit (the
+// equations are positively homogeneous in x, v and c), to within one sample of the recorded cycle
+// (the fixed asymmetric start does not scale with c, so the samples fall elsewhere on the orbit).
+// A cycle taken from the wrong neuron would be off by the whole amplitude.
+TEST(RhythmGenerator, SharedLimitCycleBelongsToItsOwnNeuron) {
+  RhythmNetworkSpec base;
+  base.neuron.tau = 0.047;  // a neuron no other test builds, so this one computes it first
+  RhythmNetworkSpec faster = base;
+  faster.time_scale = 2.0;
+  RhythmNetworkSpec strong = base;
+  strong.neuron.c = 2.0 * base.neuron.c;
+
+  const RhythmGenerator first(base);
+  const RhythmGenerator fast(faster);
+  const RhythmGenerator driven(strong);
+  const RhythmGenerator again(base);
+  ASSERT_GT(first.free_period(), 0.0);
+  EXPECT_EQ(again.free_period(), first.free_period());
+  EXPECT_NEAR(fast.free_period(), 0.5 * first.free_period(), 1e-9 * first.free_period());
+  EXPECT_NEAR(driven.free_period(), first.free_period(), 1e-9 * first.free_period());
+  for (double phase : {0.0, 0.3, 0.7}) {
+    const HalfCentreState a = first.free_limit_cycle_state(phase);
+    const HalfCentreState b = again.free_limit_cycle_state(phase);
+    const HalfCentreState d = driven.free_limit_cycle_state(phase);
+    EXPECT_EQ(b.x_flexor, a.x_flexor);
+    EXPECT_EQ(b.v_extensor, a.v_extensor);
+    EXPECT_NEAR(d.x_flexor, 2.0 * a.x_flexor, 5e-3);
+    EXPECT_NEAR(d.v_extensor, 2.0 * a.v_extensor, 5e-3);
+  }
+}
+
 }  // namespace
 }  // namespace felis::neural
