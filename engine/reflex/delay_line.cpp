@@ -20,7 +20,7 @@ double DelayLine::push(double value) {
   }
   const double oldest = buffer_[next_];
   buffer_[next_] = value;
-  next_ = (next_ + 1) % buffer_.size();
+  if (++next_ == buffer_.size()) next_ = 0;  // (no integer division: 64 lines a step)
   return oldest;
 }
 
