@@ -19,8 +19,8 @@ struct StepConstants {
   double inv_width = 0.0;
 };
 
-inline StepConstants step_constants(const MuscleParams& p, double act, double l_mtu) {
-  return StepConstants{act, l_mtu, 1.0 / p.l_slack, p.l_opt / p.l_slack, 1.0 / p.curves.width};
+inline StepConstants step_constants(const MtuConstants& c, double act, double l_mtu) {
+  return StepConstants{act, l_mtu, c.inv_l_slack, c.opt_over_slack, c.inv_width};
 }
 
 // Fibre velocity (normalised, v_max l_opt units) at normalised fibre length x, and dv/dx.
@@ -200,59 +200,114 @@ void step_mtu(const MuscleParams& p, double dt, double stim, double l_mtu, Muscl
   step_mtu(p, dt, stim, l_mtu, std::exp(-dt / tau), s);
 }
 
-void step_mtu(const MuscleParams& p, double dt, double stim, double l_mtu, double decay,
-              MuscleState& s) {
+namespace {
+
+// The state of one step_mtu call between its parts.
+struct StepWork {
   bool clamped = false;
-  if (!(dt > 0.0) || !std::isfinite(dt)) return;
-  const double inv_l_opt = 1.0 / p.l_opt;
+  double l_mtu = 0.0;
+  double x_start = 0.0;
+  double x = 0.0;
+  double S = 0.0, A = 0.0, A_start = 0.0;
+  bool implicit = true;
+  int n = 1;
+  double h = 0.0;
+  double sub_decay = 0.0;
+  bool have_previous = false;
+  double dx_predicted = 0.0;
+  StepConstants k;
+};
+
+// The start of a step: inputs checked, substeps chosen, predictor set. False: nothing to do.
+inline bool begin_step(const MuscleParams& p, const MtuConstants& c, double dt, double stim,
+                       double l_mtu, double decay, const MuscleState& s, StepWork& w) {
+  w.clamped = false;
+  if (!(dt > 0.0) || !std::isfinite(dt)) return false;
+  const double inv_l_opt = c.inv_l_opt;
   const bool finite_start = std::isfinite(s.l_ce);
-  const double x_start = finite_start ? s.l_ce * inv_l_opt : 1.0;
-  if (!finite_start) clamped = true;
+  w.x_start = finite_start ? s.l_ce * inv_l_opt : 1.0;
+  if (!finite_start) w.clamped = true;
   if (!std::isfinite(l_mtu)) {
     l_mtu = s.l_ce + p.l_slack;  // garbage in: treat the tendon as slack, flag it
-    clamped = true;
+    w.clamped = true;
   }
-  const double S = clip_stimulation(stim, p);
-  double A = std::isfinite(s.act) ? std::clamp(s.act, p.min_activation, 1.0) : p.min_activation;
-  double x = clamp_fibre(p, x_start, &clamped);
+  w.l_mtu = l_mtu;
+  w.S = clip_stimulation(stim, p);
+  w.A = std::isfinite(s.act) ? std::clamp(s.act, p.min_activation, 1.0) : p.min_activation;
+  w.x = clamp_fibre(p, w.x_start, &w.clamped);
 
-  double A_start = A;
-  const bool implicit = p.numerics.integrator == MtuIntegrator::implicit_euler;
-  const double max_h = implicit ? p.numerics.max_substep : p.numerics.explicit_max_substep;
-  const int n = dt <= max_h * (1.0 + 1e-9) ? 1 : static_cast<int>(std::ceil(dt / max_h - 1e-9));
-  const double h = dt / n;
+  w.A_start = w.A;
+  w.implicit = p.numerics.integrator == MtuIntegrator::implicit_euler;
+  const double max_h = w.implicit ? p.numerics.max_substep : p.numerics.explicit_max_substep;
+  w.n = dt <= max_h * (1.0 + 1e-9) ? 1 : static_cast<int>(std::ceil(dt / max_h - 1e-9));
+  w.h = w.n == 1 ? dt : dt / w.n;  // (x / 1 == x: no division for the usual single substep)
   // Per-substep activation decay factor exp(-h/tau) from the step's exp(-dt/tau).
-  const double sub_decay = n == 1 ? decay : std::pow(decay, 1.0 / n);
+  w.sub_decay = w.n == 1 ? decay : std::pow(decay, 1.0 / w.n);
   // Predictor: the tendon keeps stretching at its rate of the last step (v_se), the fibre takes
   // the rest of the MTU's length change. Exact for steady motion; Newton corrects the rest.
-  const bool have_previous = std::isfinite(s.l_mtu) && s.l_mtu != 0.0 && std::isfinite(s.v_se);
-  const double dx_predicted =
-      have_previous ? ((l_mtu - s.l_mtu) - s.v_se * dt) * inv_l_opt / n : 0.0;
-  StepConstants k = step_constants(p, A, l_mtu);
-  for (int sub = 0; sub < n; ++sub) {
-    A = S + (A - S) * sub_decay;  // activation at the end of the substep (exact for constant S)
-    if (implicit) {
-      // Backward Euler uses the end-of-substep activation; forward Euler the start one.
-      k.act = A;
-      x = implicit_substep(p, k, x, x + dx_predicted, h);
-    } else {
-      k.act = A_start;
-      x = explicit_substep(p, k, x, h);
-    }
-    A_start = A;
-    x = clamp_fibre(p, x, &clamped);
+  w.have_previous = std::isfinite(s.l_mtu) && s.l_mtu != 0.0 && std::isfinite(s.v_se);
+  if (w.have_previous) {
+    const double dx = ((l_mtu - s.l_mtu) - s.v_se * dt) * inv_l_opt;
+    w.dx_predicted = w.n == 1 ? dx : dx / w.n;
+  } else {
+    w.dx_predicted = 0.0;
   }
-  const double eps = (l_mtu - p.l_slack) * k.inv_l_slack - k.opt_over_slack * x;
-  const double inv_dt = 1.0 / dt;
+  w.k = step_constants(c, w.A, l_mtu);
+  return true;
+}
 
-  s.act = A;
-  s.stim = S;
-  s.v_ce = (x - x_start) * p.l_opt * inv_dt;
-  s.v_se = have_previous ? (l_mtu - s.l_mtu) * inv_dt - s.v_ce : 0.0;
-  s.l_ce = x * p.l_opt;
+// Activation at the end of a substep (exact for constant S); backward Euler uses it.
+inline void advance_activation(StepWork& w) { w.A = w.S + (w.A - w.S) * w.sub_decay; }
+
+inline void end_substep(const MuscleParams& p, StepWork& w) {
+  w.A_start = w.A;
+  w.x = clamp_fibre(p, w.x, &w.clamped);
+}
+
+inline void run_substeps(const MuscleParams& p, StepWork& w) {
+  for (int sub = 0; sub < w.n; ++sub) {
+    advance_activation(w);
+    if (w.implicit) {
+      // Backward Euler uses the end-of-substep activation; forward Euler the start one.
+      w.k.act = w.A;
+      w.x = implicit_substep(p, w.k, w.x, w.x + w.dx_predicted, w.h);
+    } else {
+      w.k.act = w.A_start;
+      w.x = explicit_substep(p, w.k, w.x, w.h);
+    }
+    end_substep(p, w);
+  }
+}
+
+inline void finish_step(const MuscleParams& p, double inv_dt, const StepWork& w, MuscleState& s) {
+  const double eps = (w.l_mtu - p.l_slack) * w.k.inv_l_slack - w.k.opt_over_slack * w.x;
+  s.act = w.A;
+  s.stim = w.S;
+  s.v_ce = (w.x - w.x_start) * p.l_opt * inv_dt;
+  s.v_se = w.have_previous ? (w.l_mtu - s.l_mtu) * inv_dt - s.v_ce : 0.0;
+  s.l_ce = w.x * p.l_opt;
   s.force = p.f_max * tendon_force(eps, p.curves);
-  s.l_mtu = l_mtu;
-  s.clamped = clamped;
+  s.l_mtu = w.l_mtu;
+  s.clamped = w.clamped;
+}
+
+}  // namespace
+
+void step_mtu(const MuscleParams& p, double dt, double stim, double l_mtu, double decay,
+              MuscleState& s) {
+  step_mtu(p, mtu_constants(p), dt, stim, l_mtu, decay, s);
+}
+
+MtuConstants mtu_constants(const MuscleParams& p) {
+  return MtuConstants{1.0 / p.l_opt, 1.0 / p.l_slack, p.l_opt / p.l_slack, 1.0 / p.curves.width};
+}
+
+void step_mtu(const MuscleParams& p, const MtuConstants& c, double dt, double stim, double l_mtu,
+              double decay, MuscleState& s) {
+  StepWork w;
+  if (!begin_step(p, c, dt, stim, l_mtu, decay, s, w)) return;
+  run_substeps(p, w);
+  finish_step(p, 1.0 / dt, w, s);
 }
 
 }  // namespace felis::muscle

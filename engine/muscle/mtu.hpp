@@ -86,4 +86,18 @@ void step_mtu(const MuscleParams& p, double dt, double stim, double l_mtu, Muscl
 void step_mtu(const MuscleParams& p, double dt, double stim, double l_mtu, double decay,
               MuscleState& s);
 
+// A muscle's fixed reciprocals, as step_mtu computes them each step (a muscle set keeps them).
+struct MtuConstants {
+  double inv_l_opt = 0.0;       // 1 / l_opt
+  double inv_l_slack = 0.0;     // 1 / l_slack
+  double opt_over_slack = 0.0;  // l_opt / l_slack
+  double inv_width = 0.0;       // 1 / curves.width
+};
+MtuConstants mtu_constants(const MuscleParams& p);
+
+// The same with the muscle's constants precomputed (c = mtu_constants(p)): the same numbers with
+// four divisions fewer a step.
+void step_mtu(const MuscleParams& p, const MtuConstants& c, double dt, double stim, double l_mtu,
+              double decay, MuscleState& s);
+
 }  // namespace felis::muscle

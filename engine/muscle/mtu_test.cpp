@@ -261,5 +261,49 @@ TEST(Robustness, FarTooShortMtuClampsAndFlags) {
   EXPECT_NEAR(l_far, p.numerics.l_ce_max * p.l_opt, 1e-12);
 }
 
+// The muscle set's path (constants and activation decay computed once, then step_mtu with them)
+// must give exactly the numbers of the plain step_mtu, which computes both itself every step.
+// Muscles differ in size, integrator, time constants and iteration limit; the MTU lengths move so
+// that some shorten, some lengthen and some go slack.
+TEST(StepMtu, PrecomputedConstantsGiveTheSameNumbers) {
+  std::vector<MuscleParams> params{bench_muscle(), cat_sized_muscle(), bench_muscle(),
+                                   cat_sized_muscle(), bench_muscle()};
+  params[2].numerics.integrator = MtuIntegrator::explicit_euler;
+  params[3].tau_deact = 0.04;
+  params[4].numerics.max_newton_iterations = 2;  // some solves stop at the iteration limit
+  const int n = static_cast<int>(params.size());
+  for (double dt : {0.001, 0.002, 0.0}) {  // one substep, two substeps, no step at all
+    std::vector<MuscleState> plain(n), cached(n);
+    std::vector<double> rest(n);
+    for (int i = 0; i < n; ++i) {
+      rest[i] = params[i].l_slack + params[i].l_opt;
+      plain[i] = cached[i] = equilibrium_state(params[i], rest[i], 0.05);
+    }
+    for (int step = 0; step < 300; ++step) {
+      for (int i = 0; i < n; ++i) {
+        const MuscleParams& p = params[i];
+        const double stim = 0.5 + 0.5 * std::sin(0.05 * step + i);
+        const double l_mtu = rest[i] * (1.0 + 0.08 * std::sin(0.03 * step * (i + 1)));
+        const double tau = clip_stimulation(stim, p) > cached[i].act ? p.tau_act : p.tau_deact;
+        step_mtu(p, mtu_constants(p), dt, stim, l_mtu, std::exp(-dt / tau), cached[i]);
+        step_mtu(p, dt, stim, l_mtu, plain[i]);
+        ASSERT_EQ(cached[i].act, plain[i].act) << "muscle " << i << " step " << step;
+        ASSERT_EQ(cached[i].l_ce, plain[i].l_ce) << "muscle " << i << " step " << step;
+        ASSERT_EQ(cached[i].v_ce, plain[i].v_ce);
+        ASSERT_EQ(cached[i].force, plain[i].force);
+        ASSERT_EQ(cached[i].stim, plain[i].stim);
+        ASSERT_EQ(cached[i].l_mtu, plain[i].l_mtu);
+        ASSERT_EQ(cached[i].v_se, plain[i].v_se);
+        ASSERT_EQ(cached[i].clamped, plain[i].clamped);
+      }
+    }
+    if (dt > 0.0) {
+      EXPECT_GT(plain[0].force, 0.0);  // the run did load the muscles
+    } else {
+      EXPECT_EQ(plain[0].l_mtu, rest[0]);  // dt = 0 leaves every state as it was
+    }
+  }
+}
+
 }  // namespace
 }  // namespace felis::muscle

@@ -39,6 +39,7 @@ MuscleSet::MuscleSet(MuscleSetSpec spec) : spec_(std::move(spec)) {
                                   m.name);
     }
     l_ref_[i] = reference_length(m.geometry, m.params.l_slack, m.params.l_opt);
+    constants_[i] = mtu_constants(m.params);
   }
 }
 
@@ -78,7 +79,7 @@ void MuscleSet::step(double dt, const double stim[kNumMuscles],
     const MuscleParams& p = spec_.muscles[i].params;
     const double decay =
         clip_stimulation(stim[i], p) > states_[i].act ? rise_decay_[i] : fall_decay_[i];
-    step_mtu(p, dt, stim[i], l_mtu_[i], decay, states_[i]);
+    step_mtu(p, constants_[i], dt, stim[i], l_mtu_[i], decay, states_[i]);
   }
   add_torques(joint_angles, torques);
 }

@@ -94,6 +94,7 @@ class MuscleSet {
   std::array<double, kNumMuscles> l_ref_{};
   std::array<double, kNumMuscles> l_mtu_{};
   std::array<MuscleState, kNumMuscles> states_{};
+  std::array<MtuConstants, kNumMuscles> constants_{};  // fixed reciprocals of the params
   // exp(-dt / tau_act) and exp(-dt / tau_deact) per muscle for cached_dt_ (saves an exp a step).
   double cached_dt_ = -1.0;
   std::array<double, kNumMuscles> rise_decay_{};
