@@ -135,6 +135,7 @@ parameters:
   G_tilt_pitch_rate: {value: 0.0}  # s/rad; and per rad/s of girdle drop
   swing_onset_rg: {value: 0.0}  # RG output that starts a swing with options.swing_onset: cpg
   swing_onset_delay: {value: 0.0}  # s; no CPG-started swing before this time
+  swing_onset_unload: {value: 0.1}  # body weight; with options.swing_onset_gate: unload, a CPG swing waits for the foot load to fall below this
 
   # --- Sensing (not in the paper) ---
   stance_F_on: {value: 0.05}    # stance when the foot force exceeds 5 % of body weight
@@ -165,3 +166,5 @@ options:
   swing_onset: load                      # what ends stance: the foot unloading, as printed, or also the RG flexor burst (load | cpg)
   swing_end: touchdown                   # what ends a CPG-started swing: touch-down, or also the end of the RG flexor burst (touchdown | burst)
   vestibular_side: both                  # vestibular reflex on every stance leg, signed, or only on the low side (both | low)
+  stretch_reference: optimal             # eqs 8, 9, 16, 17: stance stretch from l_opt, or from the standing fibre length (optimal | standing)
+  swing_onset_gate: none                 # swing_onset: cpg: the RG crossing alone, or also the foot unloaded below swing_onset_unload (none | unload)

@@ -105,6 +105,9 @@ std::vector<NamedParameter> controller_parameter_table(ControllerParams& params)
       FELIS_PARAM(G_RG_EE, "EE stance drive per unit RG extensor output (ours) [-]"),
       FELIS_PARAM(swing_onset_rg, "RG output that starts swing, swing_onset = cpg (ours) [-]"),
       FELIS_PARAM(swing_onset_delay, "no CPG-started swing before this time (ours) [s]"),
+      FELIS_PARAM(swing_onset_unload,
+                  "foot load below which a CPG swing begins, swing_onset_gate = unload (ours) "
+                  "[body weight]"),
       FELIS_PARAM(stance_F_on, "stance detector: on threshold [body weight or N]"),
       FELIS_PARAM(stance_F_off, "stance detector: off threshold (< on) [body weight or N]"),
       FELIS_PARAM(force_delay, "neural delay of force afferents [s]"),
@@ -219,6 +222,15 @@ std::vector<NamedOption> controller_option_table(ControllerParams& params) {
       make_option("vestibular_side", &o.vestibular_side,
                   {{"both", VestibularSide::both}, {"low", VestibularSide::low}},
                   "vestibular reflex on every stance leg (signed) or on the low side only"),
+      make_option(
+          "stretch_reference", &o.stretch_reference,
+          {{"optimal", StretchReference::optimal}, {"standing", StretchReference::standing}},
+          "eqs 8, 9, 16, 17: stance stretch measured from l_opt (printed) or from the "
+          "standing fibre length"),
+      make_option("swing_onset_gate", &o.swing_onset_gate,
+                  {{"none", SwingOnsetGate::none}, {"unload", SwingOnsetGate::unload}},
+                  "swing_onset = cpg: the RG crossing alone starts the swing, or it also waits for "
+                  "the foot load to fall below swing_onset_unload"),
   };
 }
 
@@ -260,6 +272,15 @@ void validate(const ControllerParams& params) {
   }
   if (params.force_delay < 0.0 || params.length_delay < 0.0) {
     throw std::invalid_argument("neural delays must not be negative");
+  }
+  if (params.swing_onset_unload < 0.0) {
+    throw std::invalid_argument("swing_onset_unload must not be negative");
+  }
+  if (params.options.stretch_reference == StretchReference::standing &&
+      params.options.length_measure == LengthMeasure::absolute) {
+    throw std::invalid_argument(
+        "stretch_reference: standing needs length_measure deviation or normalised_deviation "
+        "(an absolute length has no reference)");
   }
   if (params.swing_onset_delay < 0.0) {
     throw std::invalid_argument("swing_onset_delay must not be negative");

@@ -111,6 +111,19 @@ enum class VestibularSide {
          // side's extensor keeps its drive, as in a trot its leg may be the only support there
 };
 
+// From which length the stretch terms (l - l_off) of the stance laws (eqs 8, 9, 16, 17) count.
+enum class StretchReference {
+  optimal,   // l_opt, as length_measure says (printed reading: l = l_CE - l_opt)
+  standing,  // the muscle's fibre length in the standing posture (ReflexInputs::standing_length):
+             // l = l_CE - l_stand (deviation) or (l_CE - l_stand) / l_opt (normalised_deviation)
+};
+// What else a CPG-started swing waits for (options.swing_onset = cpg only).
+enum class SwingOnsetGate {
+  none,    // the RG crossing alone starts the swing law
+  unload,  // the swing law waits, after the crossing, until the foot's load has fallen below
+           // swing_onset_unload (body weight); a burst that ends first starts no swing
+};
+
 struct InterpretationOptions {
   StretchForceCombination stretch_force_combination = StretchForceCombination::product;
   InterlimbForceCombination interlimb_force_combination = InterlimbForceCombination::product;
@@ -134,6 +147,8 @@ struct InterpretationOptions {
   SwingOnset swing_onset = SwingOnset::load;
   SwingEnd swing_end = SwingEnd::touchdown;
   VestibularSide vestibular_side = VestibularSide::both;
+  StretchReference stretch_reference = StretchReference::optimal;
+  SwingOnsetGate swing_onset_gate = SwingOnsetGate::none;
 };
 
 // All doubles come first and `options` last: the parameter-table test relies on that layout.
@@ -255,6 +270,9 @@ struct ControllerParams {
   double swing_onset_rg = 0.0;
   // No CPG-started swing before this time [s] (the cat settles on four feet first).
   double swing_onset_delay = 0.0;
+  // Foot load [body weight] below which a CPG-requested swing may begin, with
+  // options.swing_onset_gate = unload (4 N for a 4 kg cat; a leg's share is 0.25).
+  double swing_onset_unload = 0.1;
 
   // --- Sensing (ours) ---
   double stance_F_on = 0.05;   // stance starts when the foot force rises above this

@@ -64,7 +64,7 @@ TEST(OptionTable, NamesUniqueAndChoicesRoundTrip) {
     EXPECT_FALSE(option.set("no_such_choice"));
     EXPECT_EQ(option.get(), before);
   }
-  EXPECT_EQ(names.size(), 22u);
+  EXPECT_EQ(names.size(), 24u);
 }
 
 TEST(OptionTable, SetChangesTheEnumField) {

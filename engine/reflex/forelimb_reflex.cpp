@@ -6,10 +6,20 @@
 namespace felis::reflex {
 namespace {
 
-// (l_m - l_off) for forelimb muscle m, in the configured length unit and rectification.
+// (l_m - l_off) for forelimb muscle m of a swing law, in the configured length unit and
+// rectification.
 double stretch(const ForelimbInputs& in, const ControllerParams& p, int muscle, double offset) {
   const double l =
       length_signal(in.fibre_length[muscle], in.optimal_length[muscle], p.options.length_measure);
+  return stretch_term(l, offset, p.options.stretch_rectification);
+}
+
+// The same for a stance law: counted from l_opt or, with stretch_reference = standing, from the
+// muscle's standing fibre length.
+double stance_stretch(const ForelimbInputs& in, const ControllerParams& p, int muscle,
+                      double offset) {
+  const double l = stance_length_signal(in.fibre_length[muscle], in.optimal_length[muscle],
+                                        in.standing_length[muscle], p.options);
   return stretch_term(l, offset, p.options.stretch_rectification);
 }
 
@@ -30,14 +40,16 @@ std::array<double, 6> forelimb_stance_stimulation(const ForelimbInputs& in,
   const auto rule = p.options.stretch_force_combination;
   std::array<double, 6> s{};
   // Eq 16: S_SF = S_0,SF + G_SF^F F_leg . G_SF^l (l_CE,SF - l_off,SF) + G_SF^{F,A} F^A
-  s[fore::SF] = p.S0_SF +
-                combine_stretch_force(p.G_SF_F * in.F_leg,
-                                      p.G_SF_L * stretch(in, p, fore::SF, p.l_off_SF), rule) +
-                p.G_SF_FA * in.F_A;
+  s[fore::SF] =
+      p.S0_SF +
+      combine_stretch_force(p.G_SF_F * in.F_leg,
+                            p.G_SF_L * stance_stretch(in, p, fore::SF, p.l_off_SF), rule) +
+      p.G_SF_FA * in.F_A;
   // Eq 17: S_SE = S_0,SE - G_SE^F F^A . G_SE^l (l_CE,SF - l_off,SF)
-  s[fore::SE] = p.S0_SE - combine_stretch_force(
-                              p.G_SE_F * in.F_A,
-                              p.G_SE_L * stretch(in, p, se_length_muscle(p), p.l_off_SF), rule);
+  s[fore::SE] =
+      p.S0_SE - combine_stretch_force(
+                    p.G_SE_F * in.F_A,
+                    p.G_SE_L * stance_stretch(in, p, se_length_muscle(p), p.l_off_SF), rule);
   // Eq 18: S_EE = S_0,SE + G_SF^F F^A + C_EE   (printed symbols; or S0_EE, G_EE_F)
   const double ee_force_gain = p.options.ee_symbols == EeSymbols::printed ? p.G_SF_F : p.G_EE_F;
   s[fore::EE] = ee_baseline(p) + ee_force_gain * in.F_A + p.C_EE;

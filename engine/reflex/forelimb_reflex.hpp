@@ -16,11 +16,12 @@ struct ForelimbInputs {
   double F_A = 0.0;    // contralateral forelimb
   double F_B = 0.0;    // ipsilateral hindlimb (no forelimb law reads it; kept for completeness)
   double F_C = 0.0;    // contralateral hindlimb (likewise unused)
-  std::array<double, 6> fibre_length{};    // [m] l_CE of SF, SE, EF, EE, WF, WE
-  std::array<double, 6> optimal_length{};  // [m] l_opt of SF, SE, EF, EE, WF, WE
-  std::array<double, 6> own_force{};       // [F_max] F_m / F_max,m (support feedback)
-  std::array<double, 6> fibre_velocity{};  // [m/s] v_CE, + lengthening (support feedback)
-  std::array<double, 2> Y{};               // [0, 1] this leg's PF_1, PF_2 outputs
+  std::array<double, 6> fibre_length{};     // [m] l_CE of SF, SE, EF, EE, WF, WE
+  std::array<double, 6> optimal_length{};   // [m] l_opt of SF, SE, EF, EE, WF, WE
+  std::array<double, 6> standing_length{};  // [m] l_CE in the standing posture (stretch_reference)
+  std::array<double, 6> own_force{};        // [F_max] F_m / F_max,m (support feedback)
+  std::array<double, 6> fibre_velocity{};   // [m/s] v_CE, + lengthening (support feedback)
+  std::array<double, 2> Y{};                // [0, 1] this leg's PF_1, PF_2 outputs
   double rg_extensor = 0.0;     // [-] max(0, -rg_output): the RG in its extensor phase (G_RG_EE)
   double side_drop = 0.0;       // [rad] torso roll that lowers this leg's side (vestibular reflex)
   double girdle_drop = 0.0;     // [rad] torso pitch that lowers this leg's girdle

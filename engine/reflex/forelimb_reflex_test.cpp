@@ -139,5 +139,20 @@ TEST(ForelimbStance, PaperValuesSaturateTricepsInStance) {
   EXPECT_DOUBLE_EQ(forelimb_stance_stimulation(in, p)[fore::EE], kMaxStimulation);
 }
 
+// options.stretch_reference = standing: eqs 16-17 count SF's stretch from its standing length
+// 0.0315 m (the hand input 0.033 m is then 1.5 mm longer than standing).
+TEST(ForelimbStance, StretchFromTheStandingLength) {
+  ControllerParams p = hand_params();
+  p.options.stretch_reference = StretchReference::standing;
+  ForelimbInputs in = hand_inputs();
+  in.standing_length = {0.0315, 0.030, 0.020, 0.040, 0.02, 0.02};
+  const auto s = forelimb_stance_stimulation(in, p);
+  // Eq 16: 0.05 + (2 * 0.5) * (100 * (0.0015 - 0.001)) + 0.5 * 0.2 = 0.05 + 0.05 + 0.1 = 0.20
+  EXPECT_NEAR(s[fore::SF], 0.20, kTol);
+  // Eq 17 (SF's length): 0.1 - (3 * 0.2) * (50 * 0.0005) = 0.1 - 0.015 = 0.085
+  EXPECT_NEAR(s[fore::SE], 0.085, kTol);
+  EXPECT_NEAR(s[fore::EE], 0.8, kTol);  // eq 18 reads no length
+}
+
 }  // namespace
 }  // namespace felis::reflex

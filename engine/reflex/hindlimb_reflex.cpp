@@ -6,10 +6,20 @@
 namespace felis::reflex {
 namespace {
 
-// (l_m - l_off) for hindlimb muscle m, in the configured length unit and rectification.
+// (l_m - l_off) for hindlimb muscle m of a swing law, in the configured length unit and
+// rectification.
 double stretch(const HindlimbInputs& in, const ControllerParams& p, int muscle, double offset) {
   const double l =
       length_signal(in.fibre_length[muscle], in.optimal_length[muscle], p.options.length_measure);
+  return stretch_term(l, offset, p.options.stretch_rectification);
+}
+
+// The same for a stance law: counted from l_opt or, with stretch_reference = standing, from the
+// muscle's standing fibre length.
+double stance_stretch(const HindlimbInputs& in, const ControllerParams& p, int muscle,
+                      double offset) {
+  const double l = stance_length_signal(in.fibre_length[muscle], in.optimal_length[muscle],
+                                        in.standing_length[muscle], p.options);
   return stretch_term(l, offset, p.options.stretch_rectification);
 }
 
@@ -21,16 +31,16 @@ std::array<double, 4> hindlimb_stance_stimulation(const HindlimbInputs& in,
   // Eq 8: S_BFA = S_0,BFA + G_BFA^F F_leg . G_BFA^l (l_CE,BFA - l_off,BFA)
   s[hind::BFA] =
       p.S0_BFA + combine_stretch_force(p.G_BFA_F * in.F_leg,
-                                       p.G_BFA_L * stretch(in, p, hind::BFA, p.l_off_BFA),
+                                       p.G_BFA_L * stance_stretch(in, p, hind::BFA, p.l_off_BFA),
                                        p.options.stretch_force_combination);
   // Eq 9: S_IP = S_0,IP + G_IP^f F_leg . G_IP^l (l_CE,IP - l_off,BFA)   [offset, sign: options]
   const double ip_offset =
       p.options.ip_stance_offset == IpStanceOffset::l_off_BFA ? p.l_off_BFA : p.l_off_IP;
   const double ip_sign = p.options.ip_stance_feedback_sign == FeedbackSign::positive ? 1.0 : -1.0;
-  s[hind::IP] =
-      p.S0_IP + ip_sign * combine_stretch_force(p.G_IP_F * in.F_leg,
-                                                p.G_IP_L * stretch(in, p, hind::IP, ip_offset),
-                                                p.options.stretch_force_combination);
+  s[hind::IP] = p.S0_IP + ip_sign * combine_stretch_force(
+                                        p.G_IP_F * in.F_leg,
+                                        p.G_IP_L * stance_stretch(in, p, hind::IP, ip_offset),
+                                        p.options.stretch_force_combination);
   // Eq 10: S_BFP = S_0,BFP + C_BFP^s - G_BFP^F F^A F^B
   const double interlimb =
       combine_interlimb_forces(in.F_A, in.F_B, p.options.interlimb_force_combination);

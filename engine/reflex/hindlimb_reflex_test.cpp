@@ -159,5 +159,51 @@ TEST(HindlimbReflex, OutputsClippedToValidRange) {
   }
 }
 
+// options.stretch_reference = standing: eqs 8-9 count the stretch from the standing fibre length.
+// Standing lengths: IP 0.0395 m (below its l_opt 0.040, as a loaded IP is), BFA 0.0315 m; the hand
+// inputs then have the hip swept back: IP 2 mm longer than standing, BFA 1.5 mm longer.
+TEST(HindlimbStance, StretchFromTheStandingLength) {
+  ControllerParams p = hand_params();
+  p.options.stretch_reference = StretchReference::standing;
+  HindlimbInputs in = hand_inputs();
+  in.standing_length = {0.0395, 0.0315, 0.05, 0.06};
+  const auto s = hindlimb_stance_stimulation(in, p);
+  // Eq 8: 0.05 + (2 * 0.5) * (100 * ((0.033 - 0.0315) - 0.001)) = 0.05 + 1 * 0.05 = 0.10
+  EXPECT_NEAR(s[hind::BFA], 0.10, kTol);
+  // Eq 9: 0.05 + (1 * 0.5) * (200 * ((0.0415 - 0.0395) - 0.001)) = 0.05 + 0.5 * 0.2 = 0.15
+  EXPECT_NEAR(s[hind::IP], 0.15, kTol);
+  // Eqs 10-11 read no length: as in PrintedForm.
+  EXPECT_NEAR(s[hind::BFP], 0.47, kTol);
+  EXPECT_NEAR(s[hind::VA], 0.41, kTol);
+}
+
+TEST(HindlimbStance, StandingStillGivesNoStretchDrive) {
+  ControllerParams p = hand_params();
+  p.l_off_BFA = 0.0;
+  HindlimbInputs in = hand_inputs();
+  in.fibre_length = {0.0395, 0.0315, 0.05, 0.06};  // IP 0.5 mm below l_opt, BFA 1.5 mm above
+  in.standing_length = in.fibre_length;
+  // Counted from l_opt, the loaded IP's short fibre inhibits it and BFA's long one excites it:
+  // IP 0.05 + 0.5 * 200 * (-0.0005) = 0 -> 0.01 (clipped); BFA 0.05 + 1 * 100 * 0.0015 = 0.20.
+  auto s = hindlimb_stance_stimulation(in, p);
+  EXPECT_NEAR(s[hind::IP], 0.01, kTol);
+  EXPECT_NEAR(s[hind::BFA], 0.20, kTol);
+  // Counted from the standing length, both are left at S0.
+  p.options.stretch_reference = StretchReference::standing;
+  s = hindlimb_stance_stimulation(in, p);
+  EXPECT_NEAR(s[hind::IP], 0.05, kTol);
+  EXPECT_NEAR(s[hind::BFA], 0.05, kTol);
+}
+
+TEST(HindlimbSwing, StretchReferenceLeavesTheSwingLawsAlone) {
+  ControllerParams p = hand_params();
+  HindlimbInputs in = hand_inputs();
+  in.standing_length = {0.0395, 0.0315, 0.05, 0.06};
+  const auto optimal = hindlimb_swing_stimulation(in, p);
+  p.options.stretch_reference = StretchReference::standing;
+  const auto standing = hindlimb_swing_stimulation(in, p);
+  for (int m = 0; m < 4; ++m) EXPECT_EQ(optimal[m], standing[m]) << m;
+}
+
 }  // namespace
 }  // namespace felis::reflex

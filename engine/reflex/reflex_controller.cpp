@@ -33,6 +33,7 @@ void fill_limb_inputs(LimbInputs& in, int leg, const std::array<double, kNumLegs
   for (std::size_t m = 0; m < in.fibre_length.size(); ++m) {
     in.fibre_length[m] = length[first + m];
     in.optimal_length[m] = inputs.optimal_length[first + m];
+    in.standing_length[m] = inputs.standing_length[first + m];
     in.own_force[m] = own_force[first + m];
     in.fibre_velocity[m] = velocity[first + m];
   }
@@ -71,6 +72,13 @@ void ReflexController::reset() {
 }
 
 std::array<double, kNumMuscles> ReflexController::step(const ReflexInputs& inputs) {
+  if (params_.options.stretch_reference == StretchReference::standing) {
+    for (double l_stand : inputs.standing_length) {
+      if (!(l_stand > 0.0))
+        throw std::invalid_argument(
+            "stretch_reference: standing needs every standing fibre length > 0");
+    }
+  }
   std::array<double, kNumLegs> force{};
   for (int leg = 0; leg < kNumLegs; ++leg) {
     force[leg] = force_delays_[leg].push(

@@ -22,8 +22,11 @@ struct ReflexInputs {
   std::array<double, kNumLegs> ground_force{};       // [N] normal ground force on each foot
   std::array<double, kNumMuscles> fibre_length{};    // [m] l_CE, flat muscle order
   std::array<double, kNumMuscles> optimal_length{};  // [m] l_opt, flat muscle order
-  std::array<std::array<double, 2>, kNumLegs> Y{};   // [0, 1] PF_1, PF_2 output of each leg
-  std::array<double, kNumLegs> rg_output{};          // [-] y_f - y_e of each leg's RG (G_RG_*)
+  // [m] l_CE of each muscle in the standing posture (the stance stretch reference with
+  // options.stretch_reference = standing; unread with optimal). Must be > 0 when read.
+  std::array<double, kNumMuscles> standing_length{};
+  std::array<std::array<double, 2>, kNumLegs> Y{};  // [0, 1] PF_1, PF_2 output of each leg
+  std::array<double, kNumLegs> rg_output{};         // [-] y_f - y_e of each leg's RG (G_RG_*)
   // Support feedback (G_VA_Fplus, G_EE_Fplus, G_stance_L/V); unread while those gains are 0.
   std::array<double, kNumMuscles> muscle_force{};    // [N] MTU force, flat muscle order
   std::array<double, kNumMuscles> max_force{};       // [N] F_max, flat muscle order (> 0)

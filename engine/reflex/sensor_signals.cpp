@@ -29,6 +29,21 @@ double length_signal(double fibre_length, double optimal_length, LengthMeasure m
   return fibre_length;
 }
 
+double stance_length_signal(double fibre_length, double optimal_length, double standing_length,
+                            const InterpretationOptions& options) {
+  if (options.stretch_reference == StretchReference::optimal)
+    return length_signal(fibre_length, optimal_length, options.length_measure);
+  switch (options.length_measure) {
+    case LengthMeasure::deviation:
+      return fibre_length - standing_length;
+    case LengthMeasure::normalised_deviation:
+      return (fibre_length - standing_length) / optimal_length;
+    case LengthMeasure::absolute:
+      break;
+  }
+  return fibre_length;
+}
+
 double stretch_term(double length, double offset, StretchRectification rectification) {
   const double stretch = length - offset;
   return rectification == StretchRectification::positive_part ? std::max(0.0, stretch) : stretch;

@@ -16,6 +16,13 @@ double force_signal(double normal_force_newton, double body_weight_newton, Force
 // (see LengthMeasure). l_opt must be > 0 for normalised_deviation.
 double length_signal(double fibre_length, double optimal_length, LengthMeasure measure);
 
+// Length signal l of a stance law's "(l - l_off)" (eqs 8, 9, 16, 17): length_signal() with
+// options.stretch_reference = optimal; with standing, counted from the standing fibre length
+// l_stand [m] instead of l_opt: l_CE - l_stand (deviation), (l_CE - l_stand) / l_opt
+// (normalised_deviation). (validate() refuses standing with an absolute length measure.)
+double stance_length_signal(double fibre_length, double optimal_length, double standing_length,
+                            const InterpretationOptions& options);
+
 // The stretch term (l - l_off), or max(0, l - l_off) with positive_part rectification.
 double stretch_term(double length, double offset, StretchRectification rectification);
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace felis::reflex {
 namespace {
@@ -42,6 +43,24 @@ TEST(SensorSignals, ClipStimulation) {
   EXPECT_DOUBLE_EQ(clip_stimulation(std::nan("")), 0.01);
   EXPECT_DOUBLE_EQ(pf_signal({0.3, 0.7}, PfSource::Y1), 0.3);
   EXPECT_DOUBLE_EQ(pf_signal({0.3, 0.7}, PfSource::Y2), 0.7);
+}
+
+TEST(SensorSignals, StanceLengthFromTheStandingPosture) {
+  InterpretationOptions o;
+  // optimal: the plain length signal, l_CE - l_opt.
+  EXPECT_DOUBLE_EQ(stance_length_signal(0.0415, 0.040, 0.0395, o), 0.0415 - 0.040);
+  o.stretch_reference = StretchReference::standing;
+  EXPECT_NEAR(stance_length_signal(0.0415, 0.040, 0.0395, o), 0.002, 1e-15);
+  o.length_measure = LengthMeasure::normalised_deviation;  // (0.0415 - 0.0395) / 0.040
+  EXPECT_NEAR(stance_length_signal(0.0415, 0.040, 0.0395, o), 0.05, 1e-13);
+}
+
+TEST(SensorSignals, StandingReferenceNeedsALengthDeviation) {
+  ControllerParams p;
+  p.options.stretch_reference = StretchReference::standing;
+  EXPECT_NO_THROW(validate(p));
+  p.options.length_measure = LengthMeasure::absolute;
+  EXPECT_THROW(validate(p), std::invalid_argument);
 }
 
 }  // namespace

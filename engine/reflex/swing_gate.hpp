@@ -6,6 +6,9 @@
 //         A foot that bounces off the ground during the RG's stance phase keeps the stance law.
 //         With swing_end = burst the swing also ends, loaded or not, once the output is back below
 //         swing_onset_rg: the swing law runs for the flexor burst only.
+//         With swing_onset_gate = unload the crossing only requests the swing: the leg keeps its
+//         stance law until its foot load falls below swing_onset_unload (body weight), and a burst
+//         that ends first (output back below swing_onset_rg) drops the request.
 // Deterministic, no timing of its own: one update per control sample.
 #pragma once
 
@@ -23,10 +26,10 @@ class SwingGate {
  public:
   explicit SwingGate(const ControllerParams& params);
 
-  // One sample at time t [s]: the leg's foot load flag (stance detector) and RG output
-  // (y_f - y_e). Returns true when the leg runs its stance law. Before swing_onset_delay no
-  // crossing starts a swing.
-  bool update(bool loaded, double rg_output, double t = kNoTime);
+  // One sample at time t [s]: the leg's foot load flag (stance detector), RG output (y_f - y_e)
+  // and foot load [body weight] (read only with swing_onset_gate = unload). Returns true when the
+  // leg runs its stance law. Before swing_onset_delay no crossing starts a swing.
+  bool update(bool loaded, double rg_output, double t = kNoTime, double load = 0.0);
   bool stance_law() const { return !in_swing_; }
   // Back to the start: stance law, no RG crossing seen yet.
   void reset();
@@ -34,19 +37,24 @@ class SwingGate {
  private:
   SwingOnset onset_;
   SwingEnd end_;
+  SwingOnsetGate onset_gate_;
   double threshold_;
+  double unload_;
   double delay_;
   bool in_swing_ = false;
-  bool above_ = false;    // RG output above the threshold at the previous sample
-  bool started_ = false;  // a first sample was seen (no crossing is counted at the first)
+  bool requested_ = false;  // the RG asked for a swing that waits for the foot to unload
+  bool above_ = false;      // RG output above the threshold at the previous sample
+  bool started_ = false;    // a first sample was seen (no crossing is counted at the first)
 };
 
 // One gate per leg (LF, RF, LH, RH).
 class LegSwingGates {
  public:
   explicit LegSwingGates(const ControllerParams& params);
+  // load: each foot's load [body weight] (read only with swing_onset_gate = unload).
   const std::array<bool, 4>& update(const std::array<bool, 4>& loaded,
-                                    const std::array<double, 4>& rg_output, double t = kNoTime);
+                                    const std::array<double, 4>& rg_output, double t = kNoTime,
+                                    const std::array<double, 4>& load = {});
   const std::array<bool, 4>& stance_law() const { return stance_law_; }
   void reset();
 

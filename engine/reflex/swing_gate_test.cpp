@@ -91,5 +91,37 @@ TEST(SwingGate, BurstEndEndsTheSwingInTheAir) {
   EXPECT_FALSE(burst.update(true, 0.31));  // next burst
 }
 
+ControllerParams unload_params(double threshold, double unload) {
+  ControllerParams p = cpg_params(threshold);
+  p.options.swing_onset_gate = SwingOnsetGate::unload;
+  p.swing_onset_unload = unload;
+  return p;
+}
+
+TEST(SwingGate, UnloadGateWaitsForTheOtherLegsToTakeTheWeight) {
+  SwingGate gate{unload_params(0.3, 0.1)};
+  EXPECT_TRUE(gate.update(true, -0.2, kNoTime, 0.5));   // RG extensor phase, loaded
+  EXPECT_TRUE(gate.update(true, 0.4, kNoTime, 0.54));   // crossed 0.3 with 0.54 body weight on
+  EXPECT_TRUE(gate.update(true, 0.5, kNoTime, 0.2));    // unloading, still above 0.1: stance law
+  EXPECT_FALSE(gate.update(true, 0.5, kNoTime, 0.09));  // below 0.1 body weight: swing law
+  EXPECT_FALSE(gate.update(false, 0.4, kNoTime, 0.0));  // in the air
+  EXPECT_TRUE(gate.update(true, 0.1, kNoTime, 0.3));    // touch-down after the burst: stance
+}
+
+TEST(SwingGate, UnloadGateDropsABurstThatEndsOnALoadedFoot) {
+  SwingGate gate{unload_params(0.3, 0.1)};
+  EXPECT_TRUE(gate.update(true, 0.0, kNoTime, 0.5));
+  EXPECT_TRUE(gate.update(true, 0.4, kNoTime, 0.5));    // swing requested
+  EXPECT_TRUE(gate.update(true, 0.2, kNoTime, 0.5));    // burst over, foot never unloaded
+  EXPECT_TRUE(gate.update(true, 0.2, kNoTime, 0.0));    // unloading now starts no swing
+  EXPECT_FALSE(gate.update(true, 0.35, kNoTime, 0.0));  // the next burst, foot unloaded: at once
+}
+
+TEST(SwingGate, WithoutTheGateTheLoadIsNotRead) {
+  SwingGate gate{cpg_params(0.3)};
+  EXPECT_TRUE(gate.update(true, 0.0, kNoTime, 0.9));
+  EXPECT_FALSE(gate.update(true, 0.4, kNoTime, 0.9));  // loaded with 0.9 body weight, swing anyway
+}
+
 }  // namespace
 }  // namespace felis::reflex

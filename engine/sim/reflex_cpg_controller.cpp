@@ -28,6 +28,9 @@ ReflexCpgController::ReflexCpgController(muscle::MuscleSetSpec muscles, const Re
 }
 
 void ReflexCpgController::reset_controller(const body::Sensors&) {
+  // The muscles were just set to static equilibrium at the start posture (the model's standing
+  // angles): their fibre lengths are the standing reference of options.stretch_reference.
+  for (int i = 0; i < muscle::kNumMuscles; ++i) inputs_.standing_length[i] = muscles().l_ce(i);
   rhythm_.reset();
   pattern_.reset();
   reflex_.reset();  // rebuilt, with fresh delay lines, at the first step
@@ -46,7 +49,9 @@ void ReflexCpgController::compute_stimulations(const body::Sensors& sensors, dou
   rhythm_.step(dt, contact);
   pattern_.step(dt, rhythm_.outputs());
 
-  inputs_.stance = swing_gates_.update(stance, rhythm_.outputs(), sensors.time);
+  std::array<double, 4> load{};  // [body weight], for swing_onset_gate = unload
+  for (int leg = 0; leg < 4; ++leg) load[leg] = sensors.foot_force[leg] / spec_.body_weight;
+  inputs_.stance = swing_gates_.update(stance, rhythm_.outputs(), sensors.time, load);
   inputs_.ground_force = sensors.foot_force;
   // Rates by difference of successive samples (0 at the first one).
   inputs_.torso_roll_rate = have_attitude_ ? (sensors.torso_roll - inputs_.torso_roll) / dt : 0.0;
