@@ -1,8 +1,10 @@
 #include "scenarios/scenario_loader.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "engine/neural/gait_presets.hpp"
+#include "engine/neural/phase_shaping.hpp"
 #include "scenarios/config/document.hpp"
 #include "scenarios/config/overrides.hpp"
 #include "scenarios/model_loader.hpp"
@@ -22,6 +24,8 @@ void read_cpg(MapReader cpg, ScenarioSpec& spec) {
   in.drive = cpg.number_in("drive", in.drive, Range::above(0.0));
   in.coupling_gain = cpg.number_in("coupling_gain", in.coupling_gain, Range::closed(0.0, 2.0));
   in.feedback_gain = cpg.number_in("feedback_gain", in.feedback_gain, Range::closed(0.0, 5.0));
+  in.stance_fraction =
+      cpg.number_in("stance_fraction", in.stance_fraction, Range{0.0, 1.0, false, false});
 
   sim::ReflexCpgSpec& r = spec.controller.reflex;
   const ParameterFile params = load_parameter_file(spec.controller.params_file);
@@ -30,6 +34,16 @@ void read_cpg(MapReader cpg, ScenarioSpec& spec) {
   neuron.c = in.drive;
   r.rhythm = neural::gait_network_spec(*neural::gait_from_name(in.gait), neuron, 1.0,
                                        in.coupling_gain, 0.0);
+  if (in.stance_fraction != 0.5) {
+    // Before the period: the bias changes the cycle's length, the time scale then restores it.
+    if (!neural::matsuoka_oscillates(neuron))
+      cpg.fail("stance_fraction", "the RG neurons do not oscillate");
+    try {
+      r.rhythm.extensor_bias = neural::extensor_bias_for_fraction(r.rhythm, in.stance_fraction);
+    } catch (const std::runtime_error& e) {
+      cpg.fail("stance_fraction", e.what());
+    }
+  }
   if (in.period > 0.0) {
     if (!neural::matsuoka_oscillates(neuron)) cpg.fail("period", "the RG neurons do not oscillate");
     r.rhythm.time_scale = neural::time_scale_for_period(r.rhythm, in.period);

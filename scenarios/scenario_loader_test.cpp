@@ -156,6 +156,25 @@ TEST_F(ScenarioFiles, PhaseTargetComesFromTheCpgPattern) {
   EXPECT_FALSE(load_scenario(write("p.yaml", scenario("duration: 2"))).episode.has_target_phase);
 }
 
+// controller.cpg.stance_fraction: absent = the symmetric RG (no bias at all); a fraction sets a
+// positive extensor bias (a longer extensor phase); one the RG cannot reach is an error at its
+// value.
+TEST_F(ScenarioFiles, StanceFractionSetsTheExtensorBias) {
+  const std::string params = (fs::path(FELIS_SOURCE_DIR) / "configs/params/paper.yaml").string();
+  const std::string head = "name: t\nmodel: " + model_path() +
+                           "\nduration: 2\ncontroller:\n  type: reflex\n  params: " + params +
+                           "\n  cpg: {gait: trot, period: 0.6";
+  const ScenarioSpec plain = load_scenario(write("sym.yaml", head + "}\n"));
+  EXPECT_EQ(plain.controller.reflex.rhythm.extensor_bias, 0.0);
+  const ScenarioSpec shaped =
+      load_scenario(write("long.yaml", head + ", stance_fraction: 0.58}\n"));
+  EXPECT_GT(shaped.controller.reflex.rhythm.extensor_bias, 0.0);
+  EXPECT_LT(shaped.controller.reflex.rhythm.extensor_bias, 1.0);
+  expect_error(write("far.yaml", head + ", stance_fraction: 0.99}\n"), 7, 51,
+               "extensor-phase fraction of 0.99");
+  expect_error(write("one.yaml", head + ", stance_fraction: 1}\n"), 7, 51, "expected");
+}
+
 TEST_F(ScenarioFiles, StartVelocityIsReadAndBounded) {
   const ScenarioSpec s =
       load_scenario(write("push.yaml", scenario("duration: 2\nstart: {velocity: [0, 0.1, 0]}")));

@@ -21,6 +21,9 @@ struct CpgInputSpec {
   double drive = 1.0;          // c, tonic drive of the RG neurons (amplitude)
   double coupling_gain = 0.2;  // inter-leg coupling weight
   double feedback_gain = 0.0;  // foot-contact entrainment of the RG (0 = off)
+  // Fraction of the RG cycle in the extensor (stance) phase; 0.5 (default) = the symmetric
+  // half-centre. Other values set RhythmNetworkSpec::extensor_bias (phase_shaping.hpp).
+  double stance_fraction = 0.5;
 };
 
 struct ControllerSpec {

@@ -5,6 +5,7 @@ felis_library(felis_neural
     matsuoka.cpp
     rhythm_generator.cpp
     gait_presets.cpp
+    phase_shaping.cpp
     phase_analysis.cpp
     pf_bump.cpp
     pf_neuron_pool.cpp
@@ -13,6 +14,7 @@ felis_library(felis_neural
 felis_test(neural_matsuoka_test SOURCES matsuoka_test.cpp DEPS felis_neural)
 felis_test(neural_rhythm_generator_test SOURCES rhythm_generator_test.cpp DEPS felis_neural)
 felis_test(neural_gait_presets_test SOURCES gait_presets_test.cpp DEPS felis_neural)
+felis_test(neural_phase_shaping_test SOURCES phase_shaping_test.cpp DEPS felis_neural)
 felis_test(neural_phase_analysis_test SOURCES phase_analysis_test.cpp DEPS felis_neural)
 felis_test(neural_pf_bump_test SOURCES pf_bump_test.cpp DEPS felis_neural)
 felis_test(neural_pf_neuron_pool_test SOURCES pf_neuron_pool_test.cpp DEPS felis_neural)

@@ -54,6 +54,8 @@ RhythmGenerator::RhythmGenerator(const RhythmNetworkSpec& spec) : spec_(spec) {
   if (!(spec_.time_scale > 0.0)) throw std::invalid_argument("RhythmGenerator: time_scale <= 0");
   if (!(spec_.neuron.tau > 0.0) || !(spec_.neuron.T > 0.0))
     throw std::invalid_argument("RhythmGenerator: tau and T must be > 0");
+  if (!(std::abs(spec_.extensor_bias) < 1.0))
+    throw std::invalid_argument("RhythmGenerator: |extensor_bias| must be < 1");
   tau_ = spec_.neuron.tau / spec_.time_scale;
   T_ = spec_.neuron.T / spec_.time_scale;
   compute_free_limit_cycle();
@@ -71,14 +73,15 @@ void RhythmGenerator::compute_free_limit_cycle() {
   cycle_sample_dt_ = h;
   if (!matsuoka_oscillates(spec_.neuron)) return;  // no limit cycle: start at kAsymmetricStart
   HalfCentreState s = kAsymmetricStart;
+  const double bias = spec_.extensor_bias * spec_.neuron.c;  // the asymmetric tonic drive
   const auto advance = [&](HalfCentreState& x) {
-    const HalfCentreState k1 = half_centre_derivative(x, spec_.neuron, tau_, T_, 0.0, 0.0);
+    const HalfCentreState k1 = half_centre_derivative(x, spec_.neuron, tau_, T_, -bias, bias);
     const HalfCentreState k2 =
-        half_centre_derivative(axpy(x, 0.5 * h, k1), spec_.neuron, tau_, T_, 0.0, 0.0);
+        half_centre_derivative(axpy(x, 0.5 * h, k1), spec_.neuron, tau_, T_, -bias, bias);
     const HalfCentreState k3 =
-        half_centre_derivative(axpy(x, 0.5 * h, k2), spec_.neuron, tau_, T_, 0.0, 0.0);
+        half_centre_derivative(axpy(x, 0.5 * h, k2), spec_.neuron, tau_, T_, -bias, bias);
     const HalfCentreState k4 =
-        half_centre_derivative(axpy(x, h, k3), spec_.neuron, tau_, T_, 0.0, 0.0);
+        half_centre_derivative(axpy(x, h, k3), spec_.neuron, tau_, T_, -bias, bias);
     x = rk4_combine(x, h, k1, k2, k3, k4);
   };
   for (double t = 0.0; t < settle_time; t += h) advance(s);
@@ -140,9 +143,10 @@ RhythmGenerator::NetworkState RhythmGenerator::derivative(
     y_e[j] = rectify(s[j].x_extensor);
   }
   NetworkState d{};
+  const double bias = spec_.extensor_bias * spec_.neuron.c;  // the asymmetric tonic drive
   for (int i = 0; i < kNumLegs; ++i) {
-    double input_flexor = -spec_.feedback_gain * g[i];
-    double input_extensor = spec_.feedback_gain * g[i];
+    double input_flexor = -spec_.feedback_gain * g[i] - bias;
+    double input_extensor = spec_.feedback_gain * g[i] + bias;
     for (int j = 0; j < kNumLegs; ++j) {
       if (j == i) continue;
       const double w = spec_.same_type_coupling[i][j];

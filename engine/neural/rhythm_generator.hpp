@@ -6,7 +6,9 @@
 //   T   dv_k/dt = y_k - v_k,   y_k = max(0, x_k)
 //
 // with tau, T divided by time_scale, W = same_type_coupling, C = cross_type_coupling, g_i the foot
-// contact in [0, 1] and k_fb = feedback_gain (see rhythm_network_spec.hpp). The leg's RG output is
+// contact in [0, 1] and k_fb = feedback_gain (see rhythm_network_spec.hpp). The extensor bias
+// beta = extensor_bias adds - beta c to the flexor equation and + beta c to the extensor equation
+// (beta > 0 lengthens the extensor phase; 0 by default). The leg's RG output is
 // y_f - y_e: positive while the flexor (swing) neuron dominates; its upward zero crossing is the
 // phase origin of the leg.
 //

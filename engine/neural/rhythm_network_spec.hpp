@@ -46,6 +46,13 @@ struct RhythmNetworkSpec {
   // pure CPG unless a scenario asks for entrainment (then about 0.5 - 1 is a useful range).
   double feedback_gain = 0.0;
 
+  // -, extensor bias beta: the extensor neurons get the tonic drive c (1 + beta) and the flexor
+  // neurons c (1 - beta), so beta > 0 lengthens the extensor (stance) phase of every leg's cycle
+  // and shortens its flexor (swing) phase. |beta| < 1. Default 0: the symmetric half-centre,
+  // extensor and flexor phases of half a cycle each. extensor_bias_for_fraction()
+  // (phase_shaping.hpp) finds the beta of a given extensor-phase fraction.
+  double extensor_bias = 0.0;
+
   // cycles, the deterministic start: each leg starts on the free oscillator's limit cycle, lagging
   // the phase origin (upward zero crossing of y_f - y_e) by initial_phase_lag[i] cycles. The gait
   // presets set the gait's target lags here; the default is a fixed asymmetric set so that no two
