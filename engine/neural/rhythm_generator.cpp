@@ -64,7 +64,8 @@ struct FreeLimitCycle {
 
 namespace {
 
-FreeLimitCycle compute_free_limit_cycle(const MatsuokaParams& neuron, double tau, double T) {
+FreeLimitCycle compute_free_limit_cycle(const MatsuokaParams& neuron, double tau, double T,
+                                        double extensor_bias) {
   // Integrate one free half-centre finely until transients have died, then record one period
   // between two upward zero crossings of y_f - y_e.
   const double h = tau / 100.0;
@@ -74,13 +75,15 @@ FreeLimitCycle compute_free_limit_cycle(const MatsuokaParams& neuron, double tau
   cycle.sample_dt = h;
   if (!matsuoka_oscillates(neuron)) return cycle;  // no limit cycle: start at kAsymmetricStart
   HalfCentreState s = kAsymmetricStart;
+  const double bias = extensor_bias * neuron.c;  // the asymmetric tonic drive
   const auto advance = [&](HalfCentreState& x) {
-    const HalfCentreState k1 = half_centre_derivative(x, neuron, tau, T, 0.0, 0.0);
+    const HalfCentreState k1 = half_centre_derivative(x, neuron, tau, T, -bias, bias);
     const HalfCentreState k2 =
-        half_centre_derivative(axpy(x, 0.5 * h, k1), neuron, tau, T, 0.0, 0.0);
+        half_centre_derivative(axpy(x, 0.5 * h, k1), neuron, tau, T, -bias, bias);
     const HalfCentreState k3 =
-        half_centre_derivative(axpy(x, 0.5 * h, k2), neuron, tau, T, 0.0, 0.0);
-    const HalfCentreState k4 = half_centre_derivative(axpy(x, h, k3), neuron, tau, T, 0.0, 0.0);
+        half_centre_derivative(axpy(x, 0.5 * h, k2), neuron, tau, T, -bias, bias);
+    const HalfCentreState k4 =
+        half_centre_derivative(axpy(x, h, k3), neuron, tau, T, -bias, bias);
     x = rk4_combine(x, h, k1, k2, k3, k4);
   };
   for (double t = 0.0; t < settle_time; t += h) advance(s);
@@ -123,18 +126,19 @@ FreeLimitCycle compute_free_limit_cycle(const MatsuokaParams& neuron, double tau
 // process and shared. The cache is small (a few periods are used at a time) and thread-safe; the
 // values are the same whichever thread computes them.
 std::shared_ptr<const FreeLimitCycle> shared_free_limit_cycle(const MatsuokaParams& n, double tau,
-                                                              double T) {
-  using Key = std::array<double, 7>;
+                                                              double T, double extensor_bias) {
+  using Key = std::array<double, 8>;
   static std::mutex mutex;
   static std::vector<std::pair<Key, std::shared_ptr<const FreeLimitCycle>>> cache;
   constexpr std::size_t kMaxEntries = 16;
-  const Key key{n.tau, n.T, n.a, n.b, n.c, tau, T};
+  const Key key{n.tau, n.T, n.a, n.b, n.c, tau, T, extensor_bias};
   {
     std::lock_guard<std::mutex> lock(mutex);
     for (const auto& entry : cache)
       if (entry.first == key) return entry.second;
   }
-  auto cycle = std::make_shared<const FreeLimitCycle>(compute_free_limit_cycle(n, tau, T));
+  auto cycle = std::make_shared<const FreeLimitCycle>(
+      compute_free_limit_cycle(n, tau, T, extensor_bias));
   std::lock_guard<std::mutex> lock(mutex);
   if (cache.size() >= kMaxEntries) cache.erase(cache.begin());
   cache.emplace_back(key, cycle);
@@ -147,9 +151,11 @@ RhythmGenerator::RhythmGenerator(const RhythmNetworkSpec& spec) : spec_(spec) {
   if (!(spec_.time_scale > 0.0)) throw std::invalid_argument("RhythmGenerator: time_scale <= 0");
   if (!(spec_.neuron.tau > 0.0) || !(spec_.neuron.T > 0.0))
     throw std::invalid_argument("RhythmGenerator: tau and T must be > 0");
+  if (!(std::abs(spec_.extensor_bias) < 1.0))
+    throw std::invalid_argument("RhythmGenerator: |extensor_bias| must be < 1");
   tau_ = spec_.neuron.tau / spec_.time_scale;
   T_ = spec_.neuron.T / spec_.time_scale;
-  free_cycle_ = shared_free_limit_cycle(spec_.neuron, tau_, T_);
+  free_cycle_ = shared_free_limit_cycle(spec_.neuron, tau_, T_, spec_.extensor_bias);
   free_period_ = free_cycle_->period;
   cycle_sample_dt_ = free_cycle_->sample_dt;
   reset();
@@ -181,9 +187,10 @@ RhythmGenerator::NetworkState RhythmGenerator::derivative(
     y_e[j] = rectify(s[j].x_extensor);
   }
   NetworkState d{};
+  const double bias = spec_.extensor_bias * spec_.neuron.c;  // the asymmetric tonic drive
   for (int i = 0; i < kNumLegs; ++i) {
-    double input_flexor = -spec_.feedback_gain * g[i];
-    double input_extensor = spec_.feedback_gain * g[i];
+    double input_flexor = -spec_.feedback_gain * g[i] - bias;
+    double input_extensor = spec_.feedback_gain * g[i] + bias;
     for (int j = 0; j < kNumLegs; ++j) {
       if (j == i) continue;
       const double w = spec_.same_type_coupling[i][j];
