@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "engine/optimize/mpi_world.hpp"
 #include "scenarios/bench_command.hpp"
 #include "scenarios/config/config_error.hpp"
 #include "scenarios/figures_command.hpp"
@@ -141,6 +142,10 @@ int main(int argc, char** argv) {
   } catch (const config::ConfigError& e) {
     std::cerr << e.what() << "\n";
     return kBadInput;
+  } catch (const optimize::MpiTornDown& e) {
+    // Rank 0's signal handler has usually written it already (optimize.log too).
+    if (!e.reported()) std::cerr << "felis: error: " << e.what() << "\n";
+    return kRunFailure;
   } catch (const std::exception& e) {
     std::cerr << "felis: error: " << e.what() << "\n";
     return kRunFailure;

@@ -116,17 +116,16 @@ OptimizeCommandResult run_on_threads_or_coordinator(const OptimizeCommandOptions
     *options.progress << "felis optimize: --mpi with 1 rank (not started by mpirun -n N?): "
                          "rank 0 evaluates on its own threads\n";
   }
-  try {
-    out.result = optimize::run_nsga2(*objective, spec.free_parameters, spec.settings, run);
-  } catch (const optimize::MpiTornDown& e) {
-    const std::string message = std::string(e.what()) + ". Every finished generation is in " +
+  if (world) {
+    // Said by rank 0's signal handler itself if the job is torn down (mpirun may SIGKILL rank 0
+    // milliseconds after its SIGTERM); the MpiTornDown that follows is not printed again.
+    world->report_tear_down(". Every finished generation is in " +
                                 (out.out_dir / "checkpoint.bin").string() +
                                 ", the evaluations since in evaluations.journal: run the same "
-                                "command with --resume (with --mpi or --threads) to continue";
-    // Also in the log: mpirun may no longer be forwarding rank 0's stderr (it was signalled).
-    std::ofstream(out.out_dir / "optimize.log", std::ios::app) << "stopped: " << message << "\n";
-    throw std::runtime_error(message);
+                                "command with --resume (with --mpi or --threads) to continue",
+                            out.out_dir / "optimize.log");
   }
+  out.result = optimize::run_nsga2(*objective, spec.free_parameters, spec.settings, run);
   optimize::write_file_atomically(out.out_dir / "best.yaml",
                                   format_best_parameters(spec, out.result));
   // Fig. 4 of this run: the fronts of up to five generations, first to last.

@@ -22,7 +22,7 @@ endif()
 felis_library(felis_optimize
   SOURCES objective.cpp analytic_objectives.cpp aggregate_objective.cpp parallel_evaluator.cpp
           evaluation_journal.cpp pareto_front.cpp output_files.cpp nsga2_runner.cpp
-          ${felis_mpi_sources}
+          tear_down_signal.cpp ${felis_mpi_sources}
   DEPS felis_common Threads::Threads)
 target_link_libraries(felis_optimize PRIVATE Pagmo::pagmo)
 if(MPI_CXX_FOUND)
@@ -32,7 +32,7 @@ endif()
 felis_test(optimize_test
   SOURCES analytic_objectives_test.cpp aggregate_objective_test.cpp parallel_evaluator_test.cpp
           evaluation_journal_test.cpp pareto_front_test.cpp output_files_test.cpp
-          nsga2_runner_test.cpp
+          nsga2_runner_test.cpp tear_down_signal_test.cpp
   DEPS felis_optimize)
 
 # The MPI tests launch mpirun (3 ranks on any machine: --oversubscribe; CI runs as root:

@@ -11,9 +11,14 @@ MpiUnavailable::MpiUnavailable()
           "none at configure time): install OpenMPI (scripts/setup.sh: libopenmpi-dev "
           "openmpi-bin), reconfigure and rebuild; or run without --mpi (threads)") {}
 
-MpiTornDown::MpiTornDown(int signal_number)
-    : std::runtime_error(std::string("the MPI job was torn down (rank 0 received ") +
-                         (signal_number == SIGINT ? "SIGINT" : "SIGTERM") +
-                         "): another rank died, or the job was cancelled or ran out of time") {}
+MpiTornDown::MpiTornDown(int signal_number, const std::string& message, bool reported)
+    : std::runtime_error(message.empty() ? describe(signal_number) : message),
+      reported_(reported) {}
+
+std::string MpiTornDown::describe(int signal_number) {
+  return std::string("the MPI job was torn down (rank 0 received ") +
+         (signal_number == SIGINT ? "SIGINT" : "SIGTERM") +
+         "): another rank died, or the job was cancelled or ran out of time";
+}
 
 }  // namespace felis::optimize

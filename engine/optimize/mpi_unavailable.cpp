@@ -12,6 +12,7 @@ bool mpi_available() { return false; }
 MpiWorld::MpiWorld() { throw MpiUnavailable(); }
 MpiWorld::~MpiWorld() = default;
 void MpiWorld::stop_workers() {}
+void MpiWorld::report_tear_down(const std::string&, const std::filesystem::path&) {}
 bool MpiWorld::torn_down() { return false; }
 void MpiWorld::throw_if_torn_down() {}
 

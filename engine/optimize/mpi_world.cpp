@@ -1,21 +1,11 @@
 #include "engine/optimize/mpi_world.hpp"
 
 #include <csignal>
-#include <cstring>
 
 #include "engine/optimize/mpi_protocol.hpp"
+#include "engine/optimize/tear_down_signal.hpp"
 
 namespace felis::optimize {
-
-namespace {
-
-volatile std::sig_atomic_t g_tear_down_signal = 0;
-
-extern "C" void note_tear_down(int signal_number) { g_tear_down_signal = signal_number; }
-
-struct sigaction g_previous_term, g_previous_int;
-
-}  // namespace
 
 bool mpi_available() { return true; }
 
@@ -30,21 +20,17 @@ MpiWorld::MpiWorld() {
   MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
-  if (is_coordinator()) {
-    struct sigaction action;
-    std::memset(&action, 0, sizeof action);
-    action.sa_handler = note_tear_down;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGTERM, &action, &g_previous_term);
-    sigaction(SIGINT, &action, &g_previous_int);
+  // A job of one rank evaluates on rank 0's threads and never polls for the signal: it keeps
+  // the default action (the checkpoint is whole whenever the process dies).
+  if (is_coordinator() && size_ > 1) {
+    catches_signals_ = true;
+    tear_down::install();
+    tear_down::arm(MpiTornDown::describe(SIGTERM), MpiTornDown::describe(SIGINT), {});
   }
 }
 
 MpiWorld::~MpiWorld() {
-  if (is_coordinator()) {
-    sigaction(SIGTERM, &g_previous_term, nullptr);
-    sigaction(SIGINT, &g_previous_int, nullptr);
-  }
+  if (catches_signals_) tear_down::uninstall();
   if (torn_down()) return;  // peers are dying: MPI_Finalize could wait for them forever
   try {
     stop_workers();
@@ -61,10 +47,17 @@ void MpiWorld::stop_workers() {
     mpi_detail::send_doubles({}, worker, mpi_detail::kStop);
 }
 
-bool MpiWorld::torn_down() { return g_tear_down_signal != 0; }
+void MpiWorld::report_tear_down(const std::string& advice, const std::filesystem::path& log) {
+  if (!catches_signals_) return;
+  tear_down::arm(MpiTornDown::describe(SIGTERM) + advice, MpiTornDown::describe(SIGINT) + advice,
+                 log);
+}
+
+bool MpiWorld::torn_down() { return tear_down::torn_down(); }
 
 void MpiWorld::throw_if_torn_down() {
-  if (g_tear_down_signal != 0) throw MpiTornDown(g_tear_down_signal);
+  if (tear_down::torn_down())
+    throw MpiTornDown(tear_down::signal_number(), tear_down::message(), tear_down::reported());
 }
 
 }  // namespace felis::optimize

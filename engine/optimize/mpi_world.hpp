@@ -4,6 +4,7 @@
 // MpiUnavailable. Protocol and fault behaviour: docs/cluster.md.
 #pragma once
 
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -20,10 +21,19 @@ class MpiUnavailable : public std::runtime_error {
 
 /// Thrown on rank 0 when the job is being torn down under it: mpirun (or SLURM) sent SIGTERM or
 /// SIGINT, which OpenMPI does when another rank has died. Raised at the next wait for a message,
-/// so never in the middle of writing a file.
+/// so never in the middle of writing a file. By then rank 0's signal handler has already written
+/// the message (reported(): see tear_down_signal.hpp and MpiWorld::report_tear_down).
 class MpiTornDown : public std::runtime_error {
  public:
-  explicit MpiTornDown(int signal_number);
+  /// what() is `message`, or describe(signal_number) if it is empty.
+  MpiTornDown(int signal_number, const std::string& message, bool reported);
+  /// True if the signal handler has written what() to stderr (and the log): print it no more.
+  bool reported() const { return reported_; }
+  /// "the MPI job was torn down (rank 0 received SIGTERM): another rank died, or ...".
+  static std::string describe(int signal_number);
+
+ private:
+  bool reported_;
 };
 
 /// An MPI operation failed (communication errors are returned, not fatal, in felis).
@@ -33,7 +43,9 @@ class MpiFailure : public std::runtime_error {
 };
 
 /// One MPI job, from MPI_Init_thread (MPI_THREAD_FUNNELED: only the main thread talks MPI) to
-/// MPI_Finalize. One per process. On rank 0 it catches SIGTERM and SIGINT (see MpiTornDown).
+/// MPI_Finalize. One per process. On rank 0 of a job of several ranks it catches SIGTERM and
+/// SIGINT (see MpiTornDown); the handler says describe(signal) on stderr until
+/// report_tear_down() says more.
 class MpiWorld {
  public:
   /// Initialises MPI (a process started without mpirun is a job of one rank). Throws
@@ -53,6 +65,10 @@ class MpiWorld {
   /// Rank 0: sends every worker rank the stop message (once; later calls do nothing).
   void stop_workers();
 
+  /// Rank 0: what its signal handler writes from now on if the job is torn down:
+  /// "felis: error: <describe(signal)><advice>" to stderr and "stopped: ..." appended to `log`.
+  void report_tear_down(const std::string& advice, const std::filesystem::path& log);
+
   /// Rank 0: throws MpiTornDown if SIGTERM or SIGINT has arrived.
   static void throw_if_torn_down();
   /// True once SIGTERM or SIGINT has arrived on rank 0.
@@ -62,6 +78,7 @@ class MpiWorld {
   int rank_ = 0;
   int size_ = 1;
   bool workers_stopped_ = false;
+  bool catches_signals_ = false;
 };
 
 }  // namespace felis::optimize
