@@ -7,6 +7,15 @@
 
 namespace felis::optimize {
 
+namespace {
+
+// How long a worker lives on after SIGTERM/SIGINT: longer than mpirun's wait before SIGKILL
+// (odls_base_sigkill_timeout, 1 s by default), so that a worker's exit never cuts rank 0's
+// time short; under SLURM (scancel, time limit) the workers end this long after the signal.
+constexpr unsigned kWorkerGraceSeconds = 3;
+
+}  // namespace
+
 bool mpi_available() { return true; }
 
 MpiWorld::MpiWorld() {
@@ -22,10 +31,14 @@ MpiWorld::MpiWorld() {
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
   // A job of one rank evaluates on rank 0's threads and never polls for the signal: it keeps
   // the default action (the checkpoint is whole whenever the process dies).
-  if (is_coordinator() && size_ > 1) {
+  if (size_ > 1) {
     catches_signals_ = true;
-    tear_down::install();
-    tear_down::arm(MpiTornDown::describe(SIGTERM), MpiTornDown::describe(SIGINT), {});
+    if (is_coordinator()) {
+      tear_down::install();
+      tear_down::arm(MpiTornDown::describe(SIGTERM), MpiTornDown::describe(SIGINT), {});
+    } else {
+      tear_down::install_worker(kWorkerGraceSeconds);
+    }
   }
 }
 

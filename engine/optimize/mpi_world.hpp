@@ -43,9 +43,10 @@ class MpiFailure : public std::runtime_error {
 };
 
 /// One MPI job, from MPI_Init_thread (MPI_THREAD_FUNNELED: only the main thread talks MPI) to
-/// MPI_Finalize. One per process. On rank 0 of a job of several ranks it catches SIGTERM and
-/// SIGINT (see MpiTornDown); the handler says describe(signal) on stderr until
-/// report_tear_down() says more.
+/// MPI_Finalize. One per process. In a job of several ranks it catches SIGTERM and SIGINT
+/// (tear_down_signal.hpp): on rank 0 the handler says describe(signal) on stderr, or what
+/// report_tear_down() armed, and MpiTornDown follows; a worker lives on for 3 s, then SIGALRM
+/// ends it (unless mpirun's SIGKILL comes first).
 class MpiWorld {
  public:
   /// Initialises MPI (a process started without mpirun is a job of one rank). Throws
@@ -71,7 +72,7 @@ class MpiWorld {
 
   /// Rank 0: throws MpiTornDown if SIGTERM or SIGINT has arrived.
   static void throw_if_torn_down();
-  /// True once SIGTERM or SIGINT has arrived on rank 0.
+  /// True once SIGTERM or SIGINT has arrived (on any rank).
   static bool torn_down();
 
  private:

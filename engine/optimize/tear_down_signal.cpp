@@ -37,7 +37,12 @@ static_assert(std::atomic<bool>::is_always_lock_free);
 std::mutex g_reports_mutex;
 std::vector<std::unique_ptr<const Report>> g_reports;
 
-struct sigaction g_previous_term, g_previous_int;
+std::atomic<bool> g_alarm_set{false};
+std::atomic<unsigned> g_grace_seconds{0};
+static_assert(std::atomic<unsigned>::is_always_lock_free);
+
+struct sigaction g_previous_term, g_previous_int, g_previous_alarm;
+bool g_alarm_replaced = false;
 
 void write_all(int descriptor, const std::string& text) {
   const char* data = text.data();
@@ -74,16 +79,20 @@ extern "C" void on_tear_down_signal(int signal_number) {
   errno = saved_errno;
 }
 
-}  // namespace
+// A worker lives on for the grace, so that its exit does not end mpirun's wait before the SIGKILL
+// (see the header); SIGALRM, left to its default action, ends it then.
+extern "C" void on_worker_tear_down_signal(int signal_number) {
+  const int saved_errno = errno;
+  if (!g_alarm_set.exchange(true)) ::alarm(g_grace_seconds.load());
+  int none = 0;
+  g_signal.compare_exchange_strong(none, signal_number);
+  errno = saved_errno;
+}
 
-void install() {
-  g_report.store(nullptr);
-  g_signal.store(0);
-  g_reported.store(false);
-  g_writing.store(false);
+void set_handlers(void (*handler)(int)) {
   struct sigaction action;
   std::memset(&action, 0, sizeof action);
-  action.sa_handler = on_tear_down_signal;
+  action.sa_handler = handler;
   sigemptyset(&action.sa_mask);
   sigaddset(&action.sa_mask, SIGTERM);
   sigaddset(&action.sa_mask, SIGINT);
@@ -91,9 +100,38 @@ void install() {
   sigaction(SIGINT, &action, &g_previous_int);
 }
 
+void reset_flags() {
+  g_report.store(nullptr);
+  g_signal.store(0);
+  g_reported.store(false);
+  g_writing.store(false);
+  g_alarm_set.store(false);
+}
+
+}  // namespace
+
+void install() {
+  reset_flags();
+  set_handlers(on_tear_down_signal);
+}
+
+void install_worker(unsigned grace_seconds) {
+  reset_flags();
+  g_grace_seconds.store(grace_seconds);
+  struct sigaction default_action;
+  std::memset(&default_action, 0, sizeof default_action);
+  default_action.sa_handler = SIG_DFL;
+  sigemptyset(&default_action.sa_mask);
+  sigaction(SIGALRM, &default_action, &g_previous_alarm);
+  g_alarm_replaced = true;
+  set_handlers(on_worker_tear_down_signal);
+}
+
 void uninstall() {
   sigaction(SIGTERM, &g_previous_term, nullptr);
   sigaction(SIGINT, &g_previous_int, nullptr);
+  if (g_alarm_replaced) sigaction(SIGALRM, &g_previous_alarm, nullptr);  // a pending alarm stays
+  g_alarm_replaced = false;
   g_report.store(nullptr);
 }
 

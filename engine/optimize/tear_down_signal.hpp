@@ -1,8 +1,12 @@
-// Rank 0's SIGTERM/SIGINT handler (the MPI job being torn down, docs/cluster.md "Faults"). It
-// writes rank 0's message itself, from the handler, with write(2): OpenMPI 4.1's mpirun sends
-// SIGKILL as soon as any rank exits after its SIGTERM (its one-second grace is a sleep() that the
-// SIGCHLD of the first rank to die cuts short), so rank 0 often has a few milliseconds, not
-// enough to unwind to main and print. No MPI here: the handler is tested without a job.
+// The SIGTERM/SIGINT handlers of an MPI job being torn down (docs/cluster.md "Faults"). OpenMPI
+// 4.1's mpirun sends SIGTERM, then sleep()s odls_base_sigkill_timeout (1 s) and sends SIGKILL;
+// the first SIGCHLD cuts that sleep short, so a rank that dies at once on SIGTERM has rank 0
+// SIGKILLed milliseconds after its own SIGTERM. Hence:
+// - rank 0 (install) writes its message from the handler itself, with write(2), to stderr and to
+//   optimize.log, instead of unwinding to main first;
+// - a worker (install_worker) does not die on SIGTERM: it lives on for a grace longer than
+//   mpirun's, so that rank 0's exit (or the end of the sleep) is what ends the wait.
+// No MPI here: the handlers are tested without a job.
 #pragma once
 
 #include <filesystem>
@@ -13,7 +17,11 @@ namespace felis::optimize::tear_down {
 /// Installs the handler for SIGTERM and SIGINT, remembering the previous ones; starts with no
 /// report and no signal noted. Call uninstall() before installing again.
 void install();
-/// Restores the previous handlers and forgets the report (the flags stay).
+/// A worker rank's handler instead: the first SIGTERM or SIGINT starts alarm(grace_seconds) and
+/// the process goes on; SIGALRM (set to its default action) then ends it, unless mpirun's
+/// SIGKILL has come first. Writes nothing. Call uninstall() before installing again.
+void install_worker(unsigned grace_seconds);
+/// Restores the previous handlers and forgets the report (the flags and a pending alarm stay).
 void uninstall();
 
 /// What the handler writes when the first SIGTERM or SIGINT arrives: `message_term` (or

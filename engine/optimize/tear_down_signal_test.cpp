@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -108,6 +110,47 @@ TEST_F(TearDownSignal, WithoutAReportTheSignalIsOnlyNoted) {
   EXPECT_TRUE(tear_down::torn_down());
   EXPECT_FALSE(tear_down::reported());
   EXPECT_EQ(tear_down::message(), "");
+}
+
+// In a child process (a death test): the worker outlives SIGTERM by the grace, then SIGALRM's
+// default action ends it. It says so on stderr after the signals, and counts the seconds.
+void worker_outlives_sigterm(unsigned grace_seconds) {
+  tear_down::install_worker(grace_seconds);
+  const auto start = std::chrono::steady_clock::now();
+  std::raise(SIGTERM);
+  std::raise(SIGTERM);  // a second signal does not restart the alarm
+  std::fprintf(stderr, "alive after SIGTERM\n");
+  for (;;) {
+    ::pause();
+    const auto elapsed = std::chrono::steady_clock::now() - start;
+    std::fprintf(stderr, "woke after %lld ms\n",
+                 static_cast<long long>(
+                     std::chrono::duration_cast<std::chrono::milliseconds>(elapsed).count()));
+  }
+}
+
+TEST(TearDownSignalWorker, LivesOnAfterSigtermUntilItsAlarm) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EXIT(worker_outlives_sigterm(1), ::testing::KilledBySignal(SIGALRM),
+              "^alive after SIGTERM\n$");
+  // alarm(1) fires no earlier than a second after it was set.
+  EXPECT_GE(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(1000));
+}
+
+TEST(TearDownSignalWorker, NotesTheSignalAndWritesNothing) {
+  tear_down::install_worker(1000);
+  std::string said;
+  {
+    const auto folder = fresh_folder("worker");
+    said = stderr_while_raising(folder / "stderr", {SIGINT});
+  }
+  ::alarm(0);  // cancel the worker's alarm in this test process
+  tear_down::uninstall();
+  EXPECT_EQ(said, "");
+  EXPECT_TRUE(tear_down::torn_down());
+  EXPECT_EQ(tear_down::signal_number(), SIGINT);
+  EXPECT_FALSE(tear_down::reported());
 }
 
 TEST(TearDownSignalInstall, UninstallRestoresThePreviousHandler) {
