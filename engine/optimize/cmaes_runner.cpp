@@ -261,6 +261,7 @@ OptimizationResult run_cmaes(const Objective& objective,
                   ", restarts " + (settings.restarts == CmaesRestarts::ipop ? "ipop" : "none") +
                   ", " + std::to_string(parameters.size()) + " free parameters, " +
                   evaluator.description());
+    progress.clear_rows();
     std::vector<double> start;
     for (const FreeParameter& p : parameters) start.push_back(p.value);
     start_run(first_population, start);

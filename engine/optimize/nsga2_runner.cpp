@@ -292,6 +292,7 @@ OptimizationResult run_nsga2(const Objective& objective,
                   (journal.size() ? ", " + std::to_string(journal.size()) +
                                         " evaluations recorded before a kill"
                                   : std::string()));
+    progress.clear_rows();
     detail::ObjectiveProblem udp;
     udp.objective = &objective;
     udp.objectives = objective_count;

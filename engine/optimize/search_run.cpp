@@ -175,6 +175,14 @@ void ProgressReporter::keep_rows_up_to(unsigned last_generation) {
   write_file_atomically(progress_file_, kept);
 }
 
+void ProgressReporter::clear_rows() {
+  std::ifstream in(progress_file_, std::ios::binary);
+  std::string header;
+  std::getline(in, header);
+  in.close();
+  write_file_atomically(progress_file_, header + "\n");
+}
+
 void ProgressReporter::generation_done(unsigned generation, unsigned long long evaluations,
                                        unsigned long long remaining, const Evaluation& best,
                                        const std::string& extra) {

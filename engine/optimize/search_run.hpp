@@ -98,6 +98,9 @@ class ProgressReporter {
   /// On resume: keeps the progress.csv rows of generations <= last_generation (a kill may have
   /// come between a row and its checkpoint).
   void keep_rows_up_to(unsigned last_generation);
+  /// On a start from generation 0 (also with --resume when no checkpoint was written yet): keeps
+  /// only the header (a kill may have come after generation 0's row, before its checkpoint).
+  void clear_rows();
   /// After generation `generation`: `evaluations` is the run's logical count so far (population
   /// sizes summed), `remaining` the evaluations still planned (for the ETA), `best` the values of
   /// the candidate to show, `extra` appended to the line (e.g. "restart 1, population 24").
