@@ -96,7 +96,7 @@ TEST(OptimizeCommand, BestYamlForEpisodesIsALoadableParameterFile) {
   ASSERT_EQ(free.size(), x.size());
   for (std::size_t i = 0; i < x.size(); ++i) {
     EXPECT_EQ(free[i].name, spec.free_parameters[i].name);
-    EXPECT_NEAR(free[i].value, x[i], 1e-12 * std::max(1.0, std::abs(x[i])));
+    EXPECT_EQ(free[i].value, x[i]);  // exactly: best.yaml must run the candidate evaluated
   }
 }
 
