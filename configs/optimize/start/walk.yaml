@@ -1,0 +1,32 @@
+# configs/walk.yaml as issue #6 shipped it (study4's CPG input): a frozen input of
+# configs/optimize/walk_stage1.yaml, so that the search reproduces after the shipped gait files
+# take its answer. The search replaces `controller.params` with its own parameter set.
+# The paper's lateral-sequence walk: the muscle-reflex controller with the CPG input of this pattern.
+# walk.yaml, slow.yaml and trot.yaml name the same model and parameter file and differ only in
+# controller.cpg (the "stimulation signal to the CPG": coupling pattern, period, drive). The model
+# and parameters are the walking ones of issue #6 (docs/results.md); the periods are the search's.
+name: walk
+model: ../../models/cat_walking.yaml
+duration: 5.0        # s
+timestep: 0.001      # s, physics step
+record_every: 5      # physics steps per recorded sample (5 ms, the paper's control cycle)
+measure_from: 2.0    # s; speeds, strides and phases from here on (after the start-up)
+terrain:
+  friction: 0.9
+start:
+  drop_height: 0.005 # m above the standing height
+controller:
+  type: reflex
+  params: ../../params/optimized.yaml
+  cpg:
+    gait: walk        # inter-leg coupling pattern
+    period: 1.0687595505686596 # s, RG cycle period (the search's, docs/results.md) (the search's, docs/results.md)
+    drive: 1.0         # tonic drive c of the RG neurons
+    coupling_gain: 0.2
+    feedback_gain: 0.0 # foot-contact entrainment of the RG (0 = off)
+output:
+  timeseries: true
+  summary: true
+  plots: true        # torso.png, torque.png, pf.png, gait.png
+  snapshots: true    # snapshots.png
+  video: true        # video.mp4 (30 fps, real-time length)
