@@ -370,6 +370,13 @@ CatBody::~CatBody() = default;
 void CatBody::set_joint_torques(const std::array<double, kNumJoints>& torques) {
   impl_->actuator_torque = torques;
 }
+void CatBody::add_external_force(int part, const Vec3& force) {
+  const btVector3 f(force[0], force[1], force[2]);
+  if (part == 0)
+    impl_->multibody->addBaseForce(f);
+  else
+    impl_->multibody->addLinkForce(part - 1, f);
+}
 void CatBody::step() { impl_->step(); }
 const Sensors& CatBody::sensors() const { return impl_->sensors; }
 const std::array<double, kNumJoints>& CatBody::passive_torques() const {

@@ -24,6 +24,9 @@ class CatBody {
 
   // Actuator torques (N m), index 3 * leg + k, held until changed. Positive increases the angle.
   void set_joint_torques(const std::array<double, kNumJoints>& torques);
+  // An external force (N, world frame) on a body part's centre of mass during the next step()
+  // only (forces added before one step sum). part: 0 torso, 1 + 3 * leg + k for segment k.
+  void add_external_force(int part, const Vec3& force);
   // One physics step of WorldSpec::timestep.
   void step();
 
