@@ -1,5 +1,6 @@
 #include "engine/sim/recording.hpp"
 
+#include <charconv>
 #include <cstdio>
 #include <stdexcept>
 
@@ -38,8 +39,10 @@ void Recording::write_csv(const std::filesystem::path& path) const {
   for (std::size_t r = 0; r < rows(); ++r) {
     for (std::size_t c = 0; c < columns_.size(); ++c) {
       if (c) text += ',';
-      std::snprintf(buffer, sizeof buffer, "%.9g", at(r, static_cast<int>(c)));
-      text += buffer;
+      // The shortest text that reads back as the same double: the file holds the exact numbers.
+      const auto end =
+          std::to_chars(buffer, buffer + sizeof buffer, at(r, static_cast<int>(c))).ptr;
+      text.append(buffer, end);
     }
     text += '\n';
   }

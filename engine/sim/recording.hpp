@@ -19,7 +19,8 @@ class Recording {
   std::size_t rows() const { return data_.size() / (columns_.empty() ? 1 : columns_.size()); }
   double at(std::size_t row, int column) const { return data_[row * columns_.size() + column]; }
   std::vector<double> series(const std::string& name) const;
-  // CSV with one header row; written to a temporary file and renamed, so a reader never sees a
+  // CSV with one header row, every number the shortest text that reads back as the same double
+  // (std::to_chars); written to a temporary file and renamed, so a reader never sees a
   // half-written file.
   void write_csv(const std::filesystem::path& path) const;
 
