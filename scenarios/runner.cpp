@@ -18,20 +18,24 @@ sim::EpisodeResult run_scenario(const ScenarioSpec& spec, const RunOptions& opti
                                              spec.episode.world.timestep, options.progress);
   sim::EpisodeResult result = sim::run_episode(
       spec.episode, *controller, pictures ? pictures->observer() : sim::StepObserver{});
-  std::filesystem::create_directories(options.out_dir);
-  const std::filesystem::path csv = options.out_dir / "timeseries.csv";
+  if (pictures) pictures->finish();
+  write_run_files(spec, result, options.out_dir, options.progress);
+  return result;
+}
+
+void write_run_files(const ScenarioSpec& spec, const sim::EpisodeResult& result,
+                     const std::filesystem::path& out_dir, bool progress) {
+  std::filesystem::create_directories(out_dir);
+  const std::filesystem::path csv = out_dir / "timeseries.csv";
   if (spec.output.timeseries || spec.output.plots) result.recording.write_csv(csv);
   if (spec.output.summary)
-    sim::write_file_atomically(options.out_dir / "summary.yaml",
-                               format_summary(spec.name, result.summary));
-  if (pictures) pictures->finish();
+    sim::write_file_atomically(out_dir / "summary.yaml", format_summary(spec.name, result.summary));
   if (spec.output.plots) {
-    const PlotReport plots = write_run_plots(csv, options.out_dir);
-    if (options.progress)
+    const PlotReport plots = write_run_plots(csv, out_dir);
+    if (progress)
       for (const std::string& skipped : plots.skipped)
         std::fprintf(stderr, "felis run: plot skipped: %s\n", skipped.c_str());
   }
-  return result;
 }
 
 }  // namespace felis::scenarios

@@ -18,4 +18,10 @@ struct RunOptions {
 // output section asks for. Files are written only after the episode succeeded, each atomically.
 sim::EpisodeResult run_scenario(const ScenarioSpec& spec, const RunOptions& options);
 
+// The files of a finished episode that need no renderer: timeseries.csv, summary.yaml and the
+// gnuplot figures, as the scenario's output section asks (what run_scenario writes after the
+// pictures). Creates out_dir. progress: print skipped plots on stderr.
+void write_run_files(const ScenarioSpec& spec, const sim::EpisodeResult& result,
+                     const std::filesystem::path& out_dir, bool progress);
+
 }  // namespace felis::scenarios
