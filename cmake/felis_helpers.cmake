@@ -14,6 +14,10 @@ function(felis_library name)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${FELIS_WARNINGS})
   target_link_libraries(${name} PUBLIC ${ARG_DEPS})
+  # The Python module (python/) links every layer into a shared object.
+  if(FELIS_BUILD_PYTHON)
+    set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
 endfunction()
 
 # felis_test(NAME SOURCES ... DEPS ...): a GoogleTest executable registered with CTest.
