@@ -11,6 +11,7 @@ packages=(
   libosmesa6-dev libpng-dev ffmpeg gnuplot-nox
   libopenmpi-dev openmpi-bin
   clang-format
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
 )
 
 missing=()
