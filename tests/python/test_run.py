@@ -76,3 +76,13 @@ def test_to_pandas(walk):
     assert isinstance(frame, pandas.DataFrame)
     assert list(frame.columns)[:2] == ["t", "torso_x"]
     assert len(frame) == 100 // 5 + 1  # a sample every record_every = 5 steps, and t = 0
+
+
+def test_render_keeps_the_pictures_for_write(tmp_path):
+    overrides = {"duration": 0.3, "output.snapshots": True}
+    felis.run("configs/stand.yaml", overrides=overrides).write(tmp_path / "plain")
+    assert not (tmp_path / "plain" / "snapshots.png").exists()  # as --no-render
+    rendered = felis.run("configs/stand.yaml", overrides=overrides, render=True)
+    rendered.write(tmp_path / "pictures")
+    png = (tmp_path / "pictures" / "snapshots.png").read_bytes()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"
