@@ -1,168 +1,120 @@
-# The optimised parameter set of issue #6 ("The cat walks"): one set of muscle-reflex and
-# pattern-formation parameters under which configs/walk.yaml, slow.yaml and trot.yaml (model
-# models/cat_walking.yaml) walk forward 20 s in their patterns; the three differ only in the CPG
-# input (pattern and period). How it was found, what it does and what it does not:
-# docs/results.md; the search: results/optimization/study4/ (scripts/gait_search.py, a separable
-# CMA-ES on the done-when of issue #6, after the NSGA-II rounds of docs/walking-study.md).
-# The ranges are the search's intervals; `paper` keeps the value Table I prints.
-# CPG periods found with it (in the scenario files): walk 1.0687595505686596 s, slow 1.0 s, trot 0.6572527514883985 s.
-#
-# Format: under `parameters`, one entry per field of felis::reflex::ControllerParams
-# (engine/reflex/controller_params.hpp; names from controller_parameter_table()):
-#   name: {value: V, range: [LO, HI], paper: P}
-#     value  the value used (here: the search's result)
-#     range  present = free for the optimiser, with its search interval; absent = fixed
-#     paper  the value printed in Table I ("optimized value" column), kept even when it lies
-#            outside the printed range
-# Under `options`, one entry per interpretation option (controller_option_table()), first
-# choice listed in the comment = as printed.
-# Units: PF parameters phi/psi are dimensionless (eq 1: mu = (30 - phi)/30, w = psi/50).
-# Gains are per signal unit: force signals F per body weight (options.force_measure), length
-# signals l in metres of l_CE - l_opt (options.length_measure), l_off in the same unit as l.
-# Stimulations S are dimensionless in [0.01, 1]. Delays in seconds.
-#
-# Table I resolution (full reasoning: docs/model.md (Reflex laws)):
-#  - Rows printing two symbols with one value are ONE parameter (options.shared_table_rows: tied):
-#    the second symbol carries no range and copies the first at run time.
-#  - The 0.5-3.5 row printed "G_BFA^L, G_IP^L" in the force-gain block is G_BFA^F, G_IP^F (eqs 8-9).
-#  - "G_SE^{F,A}" (1-5) appears in no equation; eq 16 has G_SF^{F,A} F^A: it is that gain.
-#  - "C_BFP^SE" is C_BFP^s of eq 10.
-#  - "G_BFP^F" is printed twice: 3.5-8.5 (with G_VA^F) is the stance interlimb gain of eqs 10-11;
-#    0.1-1.0 (in the PF-gain block) is the swing local-force gain of eq 15 -> G_BFP_FS.
-#  - "G_EF^Y, G_EE^Y" is printed twice: the first (0.017) is the elbow, the second (0.095) the
-#    wrist pair G_WF^Y, G_WE^Y (the block otherwise follows shoulder, elbow, wrist).
-#  - G_BFA^y and G_IP^y (eqs 12-13) have no row. The paper counts 32 parameters (8 PF + 24 reflex)
-#    while Table I has 30 rows (8 PF + 22 reflex): the two missing reflex rows are taken to be these
-#    two, free in the range of their block (0.1-1.0), value = mid-range 0.55 (our choice).
-#    Free parameters below: 8 + 24 = 32.
-#  - psi_1^(F) = 1.32 lies outside its printed range 5-45: value kept, range widened to [1.0, 45.0].
+# Made by: felis optimize configs/optimize/gait_port.yaml
+# (any --threads, with or without --mpi: the same bytes)
+# felis optimize 'gait_port': CMA-ES, the best candidate evaluated in the whole run.
+# cost = 1.444239041494642, walk.survival = 0, slow.survival = 0, trot.survival = 0, walk.phase_error = 0.06401641486211407, slow.phase_error = 0.04843852771544921, trot.phase_error = 0.11121713678229028, walk.steady_speed = 0.039239008237199134, slow.steady_speed = 0.029790476411348125, trot.steady_speed = 0.04867590766754829, speed_order[walk>slow] = -0.0020009127230139756, speed_order[trot>walk] = 0.0003728526289506276
+# Generation 24, seed 1, population 16.
+# Wall time and machine: run.yaml in the run's output folder (results/optimization/gait_port/ by default).
 parameters:
-  # --- Pattern formation (eq 1) ---
-  phi_1_H: {value: 15.987349872183525, range: [-10, 25], paper: 0.034}      # Table I, phi_1^(H)
-  phi_2_H: {value: -0.2687697630059418, range: [-10, 25], paper: 0.230}      # Table I, phi_2^(H)
-  phi_1_F: {value: -8.298996834758624, range: [-10, 25], paper: 3.934}      # Table I, phi_1^(F)
-  phi_2_F: {value: 12.175140996024709, range: [-10, 25], paper: 0.0143}    # Table I, phi_2^(F)
-  psi_1_H: {value: 15.006141854897077, range: [5.0, 45.0], paper: 13.234}     # Table I, psi_1^(H)
-  psi_2_H: {value: 20.677213222863564, range: [5.0, 45.0], paper: 29.756}     # Table I, psi_2^(H)
-  psi_1_F: {value: 1.0, range: [1.0, 45.0], paper: 1.320}       # Table I, psi_1^(F); printed range 5-45 widened to hold 1.32
-  psi_2_F: {value: 35.314209626588195, range: [5.0, 45.0], paper: 32.120}     # Table I, psi_2^(F)
-
-  # --- Hindlimb stance, eqs 8-11 ---
-  G_BFA_F: {value: 0.5, range: [0.5, 3.5], paper: 3.455}        # Table I force-gain row printed "G_BFA^L, G_IP^L" = G_BFA^F (eq 8)
-  G_IP_F: {value: 3.455}                                          # G_IP^f (eq 9): same row, tied to G_BFA_F
-  G_BFA_L: {value: 925.7883245096948, range: [300.0, 1100.0], paper: 1080.0} # Table I, G_BFA^L (eq 8)
-  G_IP_L: {value: 1080.0}                                         # G_IP^L (eq 9): same row, tied to G_BFA_L
-  l_off_BFA: {value: 0.00020463341183338347, range: [0.0002, 0.0006], paper: 0.000247}  # Table I, l_off,BFA (eqs 8, 9, 12)
-  l_off_IP: {value: 0.000247}                                     # not in Table I (eq 13): = l_off_BFA, as eq 9 prints l_off,BFA for IP
-  G_BFP_F: {value: 0.5132361979088151, range: [0, 8.5], paper: 3.51}          # Table I, G_BFP^F (eq 10)
-  G_VA_F: {value: 0}                                           # G_VA^F (eq 11): same row, tied to G_BFP_F
-  C_BFP_s: {value: 0.6855759313361005, range: [0.0, 1.35], paper: 0.9846}    # Table I "C_BFP^SE" = C_BFP^s (eq 10)
-
-  # --- Hindlimb swing, eqs 12-15 ---
-  G_BFA_Y: {value: 0.4246747983260462, range: [0, 1]}                       # not in Table I (eq 12): one of the 2 missing rows; mid-range
-  G_IP_Y: {value: 0.00904378628684134, range: [0, 1]}                        # not in Table I (eq 13): one of the 2 missing rows; mid-range
-  G_BFA_LS: {value: 252.27700022585807, range: [0, 400], paper: 238.2}   # Table I, G_BFA^{L,S} (eq 12)
-  G_IP_LS: {value: 0}                                         # G_IP^{L,S} (eq 13): same row, tied to G_BFA_LS
-  G_VA_Y: {value: 0.43950216429173744, range: [0, 1], paper: 0.836}         # Table I, G_VA^Y (eq 14)
-  C_VA: {value: 0.0, paper: 0.161}           # Table I, C_VA (eq 14)
-  G_BFP_Y: {value: 0.9319022310217979, range: [0, 1], paper: 0.242}        # Table I, G_BFP^Y (eq 15)
-  C_BFP: {value: 0.08453307948421059, range: [0.0, 0.2], paper: 0.199}          # Table I, C_BFP (eq 15)
-  G_BFP_FS: {value: 0.04151574562869814, range: [0, 1], paper: 0.379}       # Table I 2nd "G_BFP^F" = swing force gain of eq 15
-
-  # --- Forelimb stance, eqs 16-21 ---
-  G_SF_F: {value: 6.2499301674068075, range: [3.0, 7.0], paper: 6.952}         # Table I, G_SF^F (eq 16; also eq 18 as printed)
-  G_SF_L: {value: 95.37111142088244, range: [50.0, 150.0], paper: 50.2}        # Table I, G_SF^L (eqs 16, 22)
-  G_SE_L: {value: 50.2}                                           # G_SE^L (eqs 17, 23): same row, tied to G_SF_L
-  l_off_SF: {value: 0.0003, range: [-0.0001, 0.0003], paper: 0.000073}  # Table I, l_off,SF (eqs 16, 17, 22, 23)
-  G_SF_FA: {value: 3.250977636414053, range: [0, 5], paper: 2.02}          # Table I "G_SE^{F,A}" = G_SF^{F,A} of eq 16
-  G_SE_F: {value: 142.3294305852482, range: [100.0, 300.0], paper: 255.199} # Table I, G_SE^F (eq 17)
-  G_EE_F: {value: 2.5877587853934263, range: [0.0, 7.0]}                                          # not in Table I: EE force gain of eq 18 with ee_symbols: own (= G_SF_F)
-  C_EE: {value: 0.7547993113672851, range: [0.0, 0.8], paper: 0.73}             # Table I, C_EE (eq 18)
-  G_WF_F: {value: 0.8217741032101128, range: [0.0, 1.0]}                                            # not in Table I: G_WF^F of eq 20 (WE on F^A); our choice, fixed
-  C_WF: {value: 0.39651313860008, range: [0.2, 0.4], paper: 0.2058}         # Table I, C_WF (eq 21)
-
-  # --- Forelimb swing, eqs 22-27 ---
-  G_SF_Y: {value: 0.0, range: [0, 1], paper: 0.009}         # Table I "G_SF^Y, G_SE^Y" (eq 22)
-  G_SE_Y: {value: 0}                                          # G_SE^Y (eq 23): same row, tied to G_SF_Y
-  G_EF_Y: {value: 0.07102196876732655, range: [0, 1], paper: 0.017}         # Table I 1st "G_EF^Y, G_EE^Y" (eq 25)
-  G_EE_Y: {value: 0}                                          # G_EE^Y (eq 24): same row, tied to G_EF_Y
-  G_EF_L: {value: 135.43236310163715, range: [0, 800], paper: 543.8}     # Table I "G_EF^L, G_EE^L" (eq 25)
-  G_EE_L: {value: 0}                                          # G_EE^L (eq 24): same row, tied to G_EF_L
-  l_off_EF: {value: 0.0}                                          # not in Table I (eqs 24-25): 0 = stretch counted from l_opt
-  G_WF_Y: {value: 0.4179849043252934, range: [0, 1], paper: 0.095}         # Table I 2nd "G_EF^Y, G_EE^Y" read as G_WF^Y (eq 27)
-  G_WE_Y: {value: 0}                                          # G_WE^Y (eq 26): same row, tied to G_WF_Y
-
-  # --- Baseline stimulations S_0 (not in Table I): a small tonic tone, 5x the floor of 0.01 ---
-  S0_IP: {value: 0.029129601633504226, range: [0.01, 0.5]}    # our baseline; the reflex terms carry the phase-specific activity
-  S0_BFA: {value: 0.31648860779660576, range: [0.01, 0.5]}   # our baseline
-  S0_BFP: {value: 0.1883979774222845, range: [0.01, 0.5]}   # our baseline
-  S0_VA: {value: 0.4501642608952422, range: [0.01, 0.5]}    # our baseline
-  S0_SF: {value: 0.1284070087947786, range: [0.01, 0.5]}    # our baseline
-  S0_SE: {value: 0.03649408320807761, range: [0.01, 0.5]}    # our baseline; also EE's baseline in eqs 18, 24 as printed
-  S0_EF: {value: 0.12803426920142452, range: [0.01, 0.5]}    # our baseline
-  S0_EE: {value: 0.23564456312519344, range: [0.01, 0.5]}    # our baseline; used only with ee_symbols: own
-  S0_WF: {value: 0.19995928427854245, range: [0.01, 0.5]}    # our baseline
-  S0_WE: {value: 0.04355748067646188, range: [0.01, 0.5]}    # our baseline
-
-  # --- Support feedback (ours, not in the paper; 0 = the laws as printed; docs/model.md) ---
-  G_VA_Fplus: {value: 0.0}      # VA own-force feedback in stance, + G F_VA/F_max (III-B-1 text: "F+")
-  G_EE_Fplus: {value: 0.0}      # EE own-force feedback in stance, + G F_EE/F_max
-  G_stance_L: {value: 22.416379759814856, range: [20, 100]}      # stance stretch reflex of the knee/elbow/wrist muscles, + G (l_CE/l_opt - 1)
-  G_stance_V: {value: 0.9799992478919539, range: [0, 2]}      # s; their velocity reflex, + G v_CE/l_opt
-  G_stance_Lp: {value: 23.141968528520962, range: [0, 30]}     # the same stretch reflex for the hip and shoulder muscles
-  G_stance_Vp: {value: 1.0302965310512457, range: [0, 2]}     # s; and their velocity reflex
-  G_swing_L: {value: 20.0, range: [20, 80]}       # swing laws: stretch reflex of every muscle, + G (l_CE/l_opt - 1)
-  G_swing_V: {value: 0.7931953217148121, range: [0, 2]}       # s; swing laws: velocity reflex, + G v_CE/l_opt
-  G_tilt_roll: {value: 18.376594712687773, range: [0, 30]}     # 1/rad; vestibular reflex: VA/EE + G x roll that lowers the leg's side
-  G_tilt_pitch: {value: 4.017318145495244, range: [0, 30]}    # 1/rad; VA/EE + G x pitch that lowers the leg's girdle
-  swing_onset_rg: {value: 0.3}  # RG output that starts a swing with options.swing_onset: cpg
-
-  # --- Sensing (not in the paper) ---
-  stance_F_on: {value: 0.05}    # stance when the foot force exceeds 5 % of body weight
-  stance_F_off: {value: 0.02}   # swing when it drops below 2 % of body weight (hysteresis)
-  force_delay: {value: 0.0}     # s; no neural delay (the paper names none; Geyer uses 5-20 ms)
-  length_delay: {value: 0.0}    # s; no neural delay
-  lambda_IP: {value: -0.04870252041427488, range: [-0.1200, -0.0200]}
-  lambda_BFA: {value: 0.05574007323581391, range: [0.0200, 0.1200]}
-  lambda_VA: {value: 0.07685669117573107, range: [0.04, 0.12]}
-  lambda_BFP: {value: -0.030279045213917333, range: [-0.1200, 0.0000]}
-  lambda_SF: {value: -0.020000000000000004, range: [-0.1200, -0.0200]}
-  lambda_SE: {value: 0.07058804409770732, range: [0.0200, 0.1200]}
-  lambda_EF: {value: -0.12, range: [-0.1200, -0.0200]}
-  lambda_EE: {value: 0.10183620134821952, range: [0.0200, 0.1200]}
-  lambda_WF: {value: 0.04338092038608149, range: [-0.1200, 0.1200]}
-  lambda_WE: {value: -0.06469638078881261, range: [-0.1200, 0.1200]}
-  lambda_stance_IP: {value: -0.02862968108531635, range: [-0.04, 0.04]}
-  lambda_stance_BFA: {value: -0.04, range: [-0.04, 0.04]}
-  lambda_stance_BFP: {value: 0.02955736348376469, range: [-0.04, 0.04]}
-  lambda_stance_VA: {value: -0.013402830884346677, range: [-0.04, 0.0]}
-  lambda_stance_SF: {value: -0.013717085561888269, range: [-0.04, 0.04]}
-  lambda_stance_SE: {value: 0.03574225234427287, range: [-0.04, 0.04]}
-  lambda_stance_EF: {value: -0.008949140591511438, range: [-0.04, 0.04]}
-  lambda_stance_EE: {value: -0.027595012731436927, range: [-0.04, 0.0]}
-  lambda_stance_WF: {value: -0.023018929891010287, range: [-0.04, 0.04]}
-  lambda_stance_WE: {value: -0.03245166840654173, range: [-0.04, 0.04]}
-  G_tilt_roll_rate: {value: 1.4900196716750398, range: [0, 2]}
-  G_tilt_pitch_rate: {value: 0.2779490306879303, range: [0, 2]}
-
+  phi_1_H: {value: 15.598791090775089, range: [-10, 25], paper: 0.034}
+  phi_2_H: {value: 4.352536758507211, range: [-10, 25], paper: 0.23}
+  phi_1_F: {value: -10, range: [-10, 25], paper: 3.934}
+  phi_2_F: {value: 14.549299283526391, range: [-10, 25], paper: 0.0143}
+  psi_1_H: {value: 17.963519896501996, range: [5, 45], paper: 13.234}
+  psi_2_H: {value: 18.95509417269475, range: [5, 45], paper: 29.756}
+  psi_1_F: {value: 1, range: [1, 45], paper: 1.32}
+  psi_2_F: {value: 38.54168788366981, range: [5, 45], paper: 32.12}
+  G_BFA_F: {value: 0.5, range: [0.5, 3.5], paper: 3.455}
+  G_IP_F: {value: 3.455}
+  G_BFA_L: {value: 859.9457079446786, range: [300, 1100], paper: 1080}
+  G_IP_L: {value: 1080}
+  l_off_BFA: {value: 0.00021504594003229183, range: [2e-04, 6e-04], paper: 0.000247}
+  l_off_IP: {value: 0.000247}
+  G_BFP_F: {value: 0.7269852331847505, range: [0, 8.5], paper: 3.51}
+  G_VA_F: {value: 0}
+  C_BFP_s: {value: 0.7660935428302973, range: [0, 1.35], paper: 0.9846}
+  G_BFA_Y: {value: 0.39072571722553484, range: [0, 1]}
+  G_IP_Y: {value: 0.055957220368038796, range: [0, 1]}
+  G_BFA_LS: {value: 246.8440223050976, range: [0, 400], paper: 238.2}
+  G_IP_LS: {value: 0}
+  G_VA_Y: {value: 0.428479765796453, range: [0, 1], paper: 0.836}
+  C_VA: {value: 0, paper: 0.161}
+  G_BFP_Y: {value: 0.9447675253855365, range: [0, 1], paper: 0.242}
+  C_BFP: {value: 0.10697580719597073, range: [0, 0.2], paper: 0.199}
+  G_BFP_FS: {value: 0.03642330695895548, range: [0, 1], paper: 0.379}
+  G_SF_F: {value: 6.138199955609375, range: [3, 7], paper: 6.952}
+  G_SF_L: {value: 94.74974935432995, range: [50, 150], paper: 50.2}
+  G_SE_L: {value: 50.2}
+  l_off_SF: {value: 0.00026799005670272787, range: [-1e-04, 3e-04], paper: 7.3e-05}
+  G_SF_FA: {value: 3.2202466467565345, range: [0, 5], paper: 2.02}
+  G_SE_F: {value: 155.38862065593182, range: [100, 300], paper: 255.199}
+  G_EE_F: {value: 2.224052367060295, range: [0, 7]}
+  C_EE: {value: 0.7827316474267995, range: [0, 0.8], paper: 0.73}
+  G_WF_F: {value: 0.89427367773941, range: [0, 1]}
+  C_WF: {value: 0.3809867856226921, range: [0.2, 0.4], paper: 0.2058}
+  G_SF_Y: {value: 0.07005609727977122, range: [0, 1], paper: 0.009}
+  G_SE_Y: {value: 0}
+  G_EF_Y: {value: 0.04855377253251722, range: [0, 1], paper: 0.017}
+  G_EE_Y: {value: 0}
+  G_EF_L: {value: 88.53030374315306, range: [0, 800], paper: 543.8}
+  G_EE_L: {value: 0}
+  l_off_EF: {value: 0}
+  G_WF_Y: {value: 0.46694387005157073, range: [0, 1], paper: 0.095}
+  G_WE_Y: {value: 0}
+  S0_IP: {value: 0.04637932376081497, range: [0.01, 0.5]}
+  S0_BFA: {value: 0.3693130236307787, range: [0.01, 0.5]}
+  S0_BFP: {value: 0.18567885116350785, range: [0.01, 0.5]}
+  S0_VA: {value: 0.4369834742476907, range: [0.01, 0.5]}
+  S0_SF: {value: 0.13145969559349696, range: [0.01, 0.5]}
+  S0_SE: {value: 0.01, range: [0.01, 0.5]}
+  S0_EF: {value: 0.13775367223835291, range: [0.01, 0.5]}
+  S0_EE: {value: 0.22188636040332413, range: [0.01, 0.5]}
+  S0_WF: {value: 0.20616263261584375, range: [0.01, 0.5]}
+  S0_WE: {value: 0.04395208627247323, range: [0.01, 0.5]}
+  G_VA_Fplus: {value: 0}
+  G_EE_Fplus: {value: 0}
+  G_stance_L: {value: 20, range: [20, 100]}
+  G_stance_V: {value: 1.0642168407156414, range: [0, 2]}
+  G_stance_Lp: {value: 24.079452606821288, range: [0, 30]}
+  G_stance_Vp: {value: 0.9742039269193321, range: [0, 2]}
+  G_swing_L: {value: 24.948176712302548, range: [20, 80]}
+  G_swing_V: {value: 0.9044287049709634, range: [0, 2]}
+  G_tilt_roll: {value: 18.65318443866407, range: [0, 30]}
+  G_tilt_pitch: {value: 5.699140577749146, range: [0, 30]}
+  swing_onset_rg: {value: 0.3}
+  stance_F_on: {value: 0.05}
+  stance_F_off: {value: 0.02}
+  force_delay: {value: 0}
+  length_delay: {value: 0}
+  lambda_IP: {value: -0.035412229024597584, range: [-0.12, -0.02]}
+  lambda_BFA: {value: 0.051701550202300176, range: [0.02, 0.12]}
+  lambda_VA: {value: 0.07636214255005941, range: [0.04, 0.12]}
+  lambda_BFP: {value: -0.026392784006318636, range: [-0.12, 0]}
+  lambda_SF: {value: -0.022370620995453595, range: [-0.12, -0.02]}
+  lambda_SE: {value: 0.07198888517650844, range: [0.02, 0.12]}
+  lambda_EF: {value: -0.11396580708235494, range: [-0.12, -0.02]}
+  lambda_EE: {value: 0.10269665729700653, range: [0.02, 0.12]}
+  lambda_WF: {value: 0.042159481028314946, range: [-0.12, 0.12]}
+  lambda_WE: {value: -0.06227962257880208, range: [-0.12, 0.12]}
+  lambda_stance_IP: {value: -0.03343673256029454, range: [-0.04, 0.04]}
+  lambda_stance_BFA: {value: -0.032986801557035865, range: [-0.04, 0.04]}
+  lambda_stance_BFP: {value: 0.028945334875319553, range: [-0.04, 0.04]}
+  lambda_stance_VA: {value: -0.013673049690063563, range: [-0.04, 0]}
+  lambda_stance_SF: {value: -0.01294841334405313, range: [-0.04, 0.04]}
+  lambda_stance_SE: {value: 0.031868460347720826, range: [-0.04, 0.04]}
+  lambda_stance_EF: {value: -0.0008002554381099664, range: [-0.04, 0.04]}
+  lambda_stance_EE: {value: -0.031094200966390373, range: [-0.04, 0]}
+  lambda_stance_WF: {value: -0.013750672957382937, range: [-0.04, 0.04]}
+  lambda_stance_WE: {value: -0.024174210083042876, range: [-0.04, 0.04]}
+  G_tilt_roll_rate: {value: 1.4484675920583392, range: [0, 2]}
+  G_tilt_pitch_rate: {value: 0.4557356286793669, range: [0, 2]}
 options:
-  stretch_force_combination: product     # eqs 8, 9, 16, 17: "G^F F . G^l (l - l_off)" as printed (product | sum)
-  interlimb_force_combination: product   # eqs 10-11: F^A F^B as printed (product | sum)
-  ip_stance_feedback_sign: negative      # eq 9 prints +; text says "negative force feedback" (positive | negative)
-  ip_stance_offset: l_off_BFA            # eq 9 prints l_off,BFA for IP (l_off_BFA | l_off_IP)
-  se_length_source: SF                   # eqs 17, 23 print SF's fibre length for SE (SF | SE)
-  ee_symbols: own                    # eqs 18, 24 print S_0,SE and G_SF^F for EE (printed | own)
-  ee_swing_offset: printed               # eq 24 (l_EE - (-l_off,EF)) = l_EE + l_off_EF (printed | minus)
-  force_measure: body_weight             # F / (m g) (body_weight | newton | leg_share)
-  length_measure: deviation              # l = l_CE - l_opt in m: l_off of 0.2-0.6 mm is a small stretch (deviation | absolute | normalised_deviation)
-  stretch_rectification: none            # (l - l_off) signed, as printed (none | positive_part)
-  pf_IP: Y1                              # hindlimb Y_IP = PF_1 (Y1 | Y2)
-  pf_BFP: Y2                             # hindlimb Y_BFP = PF_2 (Y2 | Y1)
-  pf_shoulder: Y1                        # forelimb Y_SF = Y_SE = PF_1: proximal joint on PF_1, as IP (Y1 | Y2)
-  pf_elbow: Y2                           # forelimb Y_EF = Y_EE = PF_2 (Y2 | Y1)
-  pf_wrist: Y2                           # forelimb Y_WF = Y_WE = PF_2 (Y2 | Y1)
-  shared_table_rows: independent                # one parameter per two-symbol Table I row (tied | independent)
-  stance_threshold_unit: body_weight     # unit of stance_F_on / stance_F_off (body_weight | newton)
-  swing_onset: cpg                      # what ends stance: the foot unloading, as printed, or also the RG flexor burst (load | cpg)
+  stretch_force_combination: product
+  interlimb_force_combination: product
+  ip_stance_feedback_sign: negative
+  ip_stance_offset: l_off_BFA
+  se_length_source: SF
+  ee_symbols: own
+  ee_swing_offset: printed
+  force_measure: body_weight
+  length_measure: deviation
+  stretch_rectification: none
+  pf_IP: Y1
+  pf_BFP: Y2
+  pf_shoulder: Y1
+  pf_elbow: Y2
+  pf_wrist: Y2
+  shared_table_rows: independent
+  stance_threshold_unit: body_weight
+  swing_onset: cpg
   swing_posture: held
   swing_end: burst

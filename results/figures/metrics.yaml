@@ -14,63 +14,63 @@ gaits:
   walk:
     scenario: configs/walk.yaml
     duration: 5
-    distance: 0.114508
-    mean_speed: 0.0229016
-    steady_speed: 0.01901
+    distance: 0.124195
+    mean_speed: 0.024839
+    steady_speed: 0.0307567
     fell: false
     t_stop: 5
-    torso_ax_range: [-2.07825, 2.33977]
-    torso_ax_rms: 0.984651
-    torso_height_mean: 0.23272
-    F1: 39708.9
-    F2: 1671.89
-    f_stim: 5999.06
+    torso_ax_range: [-2.60826, 2.37353]
+    torso_ax_rms: 0.817148
+    torso_height_mean: 0.23319
+    F1: 39546
+    F2: 1489.02
+    f_stim: 6029.88
     f_fall: 0
-    f_dis: 2.88549
-    f_osc: 830.947
-    stride_frequency: 0.938967
-    strides: 3
-    duty_factor: {LF: 0.809683, RF: 0.814691, LH: 0.644407, RH: 0.72788}
+    f_dis: 2.8758
+    f_osc: 739.508
+    stride_frequency: 1.03093
+    strides: 4
+    duty_factor: {LF: 0.841402, RF: 0.861436, LH: 0.661102, RH: 0.732888}
   slow:
     scenario: configs/slow.yaml
     duration: 5
-    distance: 0.109676
-    mean_speed: 0.0219352
-    steady_speed: 0.0288606
+    distance: 0.124042
+    mean_speed: 0.0248084
+    steady_speed: 0.028109
     fell: false
     t_stop: 5
-    torso_ax_range: [-2.27563, 2.09791]
-    torso_ax_rms: 0.81978
-    torso_height_mean: 0.233144
-    F1: 40011.5
-    F2: 1467.25
-    f_stim: 6204.99
+    torso_ax_range: [-2.6497, 2.29211]
+    torso_ax_rms: 0.795384
+    torso_height_mean: 0.233342
+    F1: 39602.1
+    F2: 1456.54
+    f_stim: 6082.89
     f_fall: 0
-    f_dis: 2.89032
-    f_osc: 728.624
-    stride_frequency: 1
-    strides: 2
-    duty_factor: {LF: 0.853088, RF: 0.841402, LH: 0.664441, RH: 0.676127}
+    f_dis: 2.87596
+    f_osc: 723.268
+    stride_frequency: 1.08696
+    strides: 4
+    duty_factor: {LF: 0.851419, RF: 0.874791, LH: 0.729549, RH: 0.734558}
   trot:
     scenario: configs/trot.yaml
     duration: 5
-    distance: 0.22749
-    mean_speed: 0.0454979
-    steady_speed: 0.0481849
+    distance: 0.228446
+    mean_speed: 0.0456891
+    steady_speed: 0.0486517
     fell: false
     t_stop: 5
-    torso_ax_range: [-1.70863, 2.19983]
-    torso_ax_rms: 0.744671
-    torso_height_mean: 0.229526
-    F1: 35880.9
-    F2: 1246.69
-    f_stim: 4430.73
+    torso_ax_range: [-1.49984, 2.05399]
+    torso_ax_rms: 0.734018
+    torso_height_mean: 0.229478
+    F1: 35698.6
+    F2: 1274.25
+    f_stim: 4267.5
     f_fall: 0
-    f_dis: 2.77251
-    f_osc: 618.346
+    f_dis: 2.77155
+    f_osc: 632.125
     stride_frequency: 1.51515
     strides: 4
-    duty_factor: {LF: 0.652755, RF: 0.584307, LH: 0.63773, RH: 0.699499}
+    duty_factor: {LF: 0.642738, RF: 0.572621, LH: 0.607679, RH: 0.691152}
 optimization:
   record: results/optimization/table1-short
   generations:
