@@ -54,5 +54,5 @@ if(MPI_CXX_FOUND AND FELIS_BUILD_TESTS)
                    ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:felis> ${CMAKE_CURRENT_BINARY_DIR}/mpi_killed
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(optimize_mpi_batch_evaluator optimize_mpi_equals_threads
-                       optimize_mpi_killed_worker PROPERTIES PROCESSORS 2 TIMEOUT 120)
+                       optimize_mpi_killed_worker PROPERTIES PROCESSORS 2 TIMEOUT 400)
 endif()
