@@ -3,13 +3,13 @@
 # its figures). Runs the same short search with --threads 1 and --threads 2, checks that both
 # wrote the same best.yaml and prints each run's evaluations per second (run.yaml) and the ratio.
 #   bench/optimize_threads.sh [OPTIMISE_FILE] [--set k=v ...]
-# Default: configs/optimize/gait_port.yaml (CMA-ES on the gait objective), 2 generations of 16
-# candidates, 6 s episodes. Run it on an otherwise idle machine.
+# Default: configs/optimize/gait_port.yaml (CMA-ES on the gait objective), 3 generations of 16
+# candidates, 8 s episodes. Run it on an otherwise idle machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 file=${1:-configs/optimize/gait_port.yaml}
 shift || true
-sets=(--set generations=2 --set duration=6 "$@")
+sets=(--set generations=3 --set duration=8 "$@")
 felis=${FELIS:-build/felis}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
