@@ -26,6 +26,12 @@ felis_library(felis_optimize
           ${felis_mpi_sources}
   DEPS felis_common Threads::Threads)
 target_link_libraries(felis_optimize PRIVATE Pagmo::pagmo)
+# pagmo::cmaes holds Eigen vectors that libpagmo allocates with plain malloc (glibc's is already
+# aligned). Under -fsanitize=address Eigen's headers switch to their own aligned allocator
+# (Memory.h tests __SANITIZE_ADDRESS__), and freeing libpagmo's memory with it overflows. Say
+# what libpagmo was built with, in every build.
+set_source_files_properties(cmaes_runner.cpp PROPERTIES COMPILE_DEFINITIONS
+                            EIGEN_MALLOC_ALREADY_ALIGNED=1)
 if(MPI_CXX_FOUND)
   target_link_libraries(felis_optimize PRIVATE MPI::MPI_CXX)
 endif()
