@@ -15,6 +15,8 @@
 #include "engine/optimize/mpi_world.hpp"
 #include "engine/optimize/output_files.hpp"
 #include "scenarios/config/config_error.hpp"
+#include "scenarios/config/document.hpp"
+#include "scenarios/config/overrides.hpp"
 #include "scenarios/episode_objective.hpp"
 #include "scenarios/machine_description.hpp"
 #include "scenarios/pareto_record.hpp"
@@ -40,14 +42,11 @@ std::string reproducing_command(const OptimizeSpec& spec) {
   return command;
 }
 
-std::string values_text(const OptimizeSpec& spec, const optimize::Objective& objective,
-                        const optimize::Evaluation& values) {
-  std::vector<std::string> names = objective.objective_names();
-  for (const std::string& name : objective.measure_names()) names.push_back(name);
+std::string values_text(const optimize::Objective& objective, const optimize::Evaluation& values) {
+  const std::vector<std::string> names = optimize::value_names(objective);
   std::string text;
   for (std::size_t k = 0; k < names.size() && k < values.size(); ++k)
     text += (k ? ", " : "") + names[k] + " = " + optimize::format_number(values[k]);
-  (void)spec;
   return text;
 }
 
@@ -70,7 +69,7 @@ std::string answer_header(const OptimizeSpec& spec, const optimize::Objective& o
               "the front member closest to the ideal point once the objectives are normalised "
               "to [0, 1]\nover the front.\n";
   }
-  header += values_text(spec, objective, r.best_values) + "\nGeneration " +
+  header += values_text(objective, r.best_values) + "\nGeneration " +
             std::to_string(r.generations_done) + ", seed " + std::to_string(seed) +
             ", population " + std::to_string(population) +
             ".\nWall time and machine: run.yaml in the run's output folder (results/optimization/" +
@@ -101,31 +100,16 @@ std::string best_scenario_text(const OptimizeSpec& spec, std::size_t scenario,
                                const std::vector<double>& x, const std::filesystem::path& folder,
                                const std::filesystem::path& parameters) {
   const std::filesystem::path source = spec.scenario_files[scenario];
-  YAML::Node root = YAML::LoadFile(source.string());
+  // The free keys go in as `--set` overrides do (exact, shortest round-trip text).
+  config::Document document = config::Document::load(source);
+  config::apply_overrides(document, spec.instances->free_key_overrides(scenario, x));
+  YAML::Node root = document.root().node();
   const std::filesystem::path base = std::filesystem::absolute(source).parent_path();
   const std::filesystem::path at = std::filesystem::absolute(folder);
   root["model"] =
       (base / root["model"].as<std::string>()).lexically_normal().lexically_relative(at).string();
   root["controller"]["params"] =
       std::filesystem::absolute(parameters).lexically_normal().lexically_relative(at).string();
-  for (const std::string& set : spec.instances->free_key_overrides(scenario, x)) {
-    const std::string key = set.substr(0, set.find('='));
-    const std::string value = set.substr(set.find('=') + 1);
-    YAML::Node node = root;
-    std::size_t begin = 0;
-    // Walk down to the key's map, then set the scalar (exact, shortest round-trip text).
-    std::vector<YAML::Node> path{root};
-    while (true) {
-      const std::size_t dot = key.find('.', begin);
-      const std::string part = key.substr(begin, dot == std::string::npos ? dot : dot - begin);
-      if (dot == std::string::npos) {
-        path.back()[part] = value;
-        break;
-      }
-      path.push_back(path.back()[part]);
-      begin = dot + 1;
-    }
-  }
   YAML::Emitter out;
   out << root;
   return "# " + spec.scenario_files[scenario].filename().string() + " with the values found by " +

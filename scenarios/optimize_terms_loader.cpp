@@ -143,10 +143,10 @@ std::vector<sim::GaitTerm> read_gait_terms(const MapReader& root,
     } else {
       const std::vector<std::string> names = m.strings("scenarios", {});
       for (std::size_t i = 0; i < names.size(); ++i) {
-        if (std::find(scenario_names.begin(), scenario_names.end(), names[i]) ==
-            scenario_names.end())
+        const auto it = std::find(scenario_names.begin(), scenario_names.end(), names[i]);
+        if (it == scenario_names.end())
           m.fail_at_element("scenarios", i, "no scenario named '" + names[i] + "' in `scenarios`");
-        term.scenarios.push_back(scenario_index(m, "scenarios", names[i], scenario_names));
+        term.scenarios.push_back(static_cast<std::size_t>(it - scenario_names.begin()));
       }
     }
     read_band(m, term.measure, term);

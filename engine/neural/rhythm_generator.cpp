@@ -82,8 +82,7 @@ FreeLimitCycle compute_free_limit_cycle(const MatsuokaParams& neuron, double tau
         half_centre_derivative(axpy(x, 0.5 * h, k1), neuron, tau, T, -bias, bias);
     const HalfCentreState k3 =
         half_centre_derivative(axpy(x, 0.5 * h, k2), neuron, tau, T, -bias, bias);
-    const HalfCentreState k4 =
-        half_centre_derivative(axpy(x, h, k3), neuron, tau, T, -bias, bias);
+    const HalfCentreState k4 = half_centre_derivative(axpy(x, h, k3), neuron, tau, T, -bias, bias);
     x = rk4_combine(x, h, k1, k2, k3, k4);
   };
   for (double t = 0.0; t < settle_time; t += h) advance(s);
@@ -137,8 +136,8 @@ std::shared_ptr<const FreeLimitCycle> shared_free_limit_cycle(const MatsuokaPara
     for (const auto& entry : cache)
       if (entry.first == key) return entry.second;
   }
-  auto cycle = std::make_shared<const FreeLimitCycle>(
-      compute_free_limit_cycle(n, tau, T, extensor_bias));
+  auto cycle =
+      std::make_shared<const FreeLimitCycle>(compute_free_limit_cycle(n, tau, T, extensor_bias));
   std::lock_guard<std::mutex> lock(mutex);
   if (cache.size() >= kMaxEntries) cache.erase(cache.begin());
   cache.emplace_back(key, cycle);
