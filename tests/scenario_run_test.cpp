@@ -128,5 +128,35 @@ TEST(Scenario, TheCatWalksAtThreeSpeedsOnOneParameterSet) {
   EXPECT_GE(gaits[2].speed, 1.15 * gaits[1].speed) << "trot vs walk";
 }
 
+// Issue #17's robustness, as a test that does not hang on one chaotic trajectory: each gait runs
+// 20 s from five start conditions (dropped from 2, 5, 10 and 15 mm, and from 5 mm with a 0.1 m/s
+// sideways push) and must survive at least 4 of the 5. A fall is the episode's own criterion
+// (tilt or body contact, docs/configuration.md), so the pass mark is a count, not a trajectory.
+TEST(Scenario, EachGaitSurvivesFourOfFiveStartConditions) {
+  struct Start {
+    const char* drop_height;
+    const char* velocity;
+  };
+  const std::array<Start, 5> starts{Start{"0.002", "[0,0,0]"}, Start{"0.005", "[0,0,0]"},
+                                    Start{"0.010", "[0,0,0]"}, Start{"0.015", "[0,0,0]"},
+                                    Start{"0.005", "[0,0.1,0]"}};
+  for (const char* gait : {"walk.yaml", "slow.yaml", "trot.yaml"}) {
+    int survived = 0;
+    std::string falls;
+    for (const Start& start : starts) {
+      const sim::Summary s =
+          run(gait, {"duration=20", std::string("start.drop_height=") + start.drop_height,
+                     std::string("start.velocity=") + start.velocity})
+              .summary;
+      if (!s.fell)
+        ++survived;
+      else
+        falls += std::string(" [drop ") + start.drop_height + ", v " + start.velocity + ": " +
+                 s.fall_reason + " at " + std::to_string(s.t_stop) + " s]";
+    }
+    EXPECT_GE(survived, 4) << gait << " survived " << survived << " of 5;" << falls;
+  }
+}
+
 }  // namespace
 }  // namespace felis
