@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "engine/body/passive_torques.hpp"
+
 namespace felis::body {
 namespace {
 
@@ -58,20 +60,6 @@ void validate(const ModelSpec& model, const WorldSpec& world) {
         throw std::invalid_argument("segment " + leg.name + "." + s.name +
                                     ": mass, length and radius must be > 0");
   if (!(world.timestep > 0.0)) throw std::invalid_argument("timestep must be > 0");
-}
-
-// Restoring torque of a soft joint limit: a spring beyond the limit, damped only while the joint
-// moves further out (so it does not stick to the limit on the way back).
-double soft_limit_torque(const JointSpec& joint, double angle, double velocity) {
-  if (angle > joint.upper) {
-    const double damping = velocity > 0.0 ? joint.limit_damping * velocity : 0.0;
-    return -joint.limit_stiffness * (angle - joint.upper) - damping;
-  }
-  if (angle < joint.lower) {
-    const double damping = velocity < 0.0 ? joint.limit_damping * velocity : 0.0;
-    return -joint.limit_stiffness * (angle - joint.lower) - damping;
-  }
-  return 0.0;
 }
 
 // The ground plane, with a broadphase box that is the half-space below it (flat ground only).
@@ -240,23 +228,7 @@ struct CatBody::Impl {
   }
 
   void apply_torques() {
-    const auto& q = sensors.joint_angle;
-    const auto& dq = sensors.joint_velocity;
-    for (int leg = 0; leg < kNumLegs; ++leg)
-      for (int k = 0; k < kJointsPerLeg; ++k) {
-        const int j = kJointsPerLeg * leg + k;
-        passive_torque[j] = soft_limit_torque(model.legs[leg].joints[k], q[j], dq[j]);
-      }
-    const KneeAnkleCouplingSpec& c = model.knee_ankle;
-    if (c.enabled) {
-      for (int leg : {LH, RH}) {
-        const int knee = kJointsPerLeg * leg + 1, ankle = knee + 1;
-        const double coupling =
-            -c.stiffness * (q[knee] + q[ankle] - c.q_ref) - c.damping * (dq[knee] + dq[ankle]);
-        passive_torque[knee] += coupling;
-        passive_torque[ankle] += coupling;
-      }
-    }
+    passive_torque = passive_joint_torques(model, sensors.joint_angle, sensors.joint_velocity);
     for (int j = 0; j < kNumJoints; ++j)
       multibody->addJointTorque(j, actuator_torque[j] + passive_torque[j]);
   }
