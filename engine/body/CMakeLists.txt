@@ -8,9 +8,9 @@ foreach(lib BulletDynamics BulletCollision LinearMath)
   list(APPEND BULLET64_LIBRARIES ${BULLET64_${lib}})
 endforeach()
 
-felis_library(felis_body SOURCES model_spec.cpp passive_torques.cpp cat_body.cpp)
+felis_library(felis_body SOURCES model_spec.cpp passive_torques.cpp cat_body.cpp mjcf_export.cpp)
 target_include_directories(felis_body SYSTEM PRIVATE ${BULLET_INCLUDE_DIR})
 target_compile_definitions(felis_body PRIVATE BT_USE_DOUBLE_PRECISION)
 target_link_libraries(felis_body PRIVATE ${BULLET64_LIBRARIES})
 
-felis_test(body_test SOURCES cat_body_test.cpp DEPS felis_body)
+felis_test(body_test SOURCES cat_body_test.cpp mjcf_export_test.cpp DEPS felis_body)
