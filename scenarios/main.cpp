@@ -6,6 +6,7 @@
 #include "engine/optimize/mpi_world.hpp"
 #include "scenarios/bench_command.hpp"
 #include "scenarios/config/config_error.hpp"
+#include "scenarios/export_command.hpp"
 #include "scenarios/figures_command.hpp"
 #include "scenarios/muscle_bench_scenario.hpp"
 #include "scenarios/optimize_command.hpp"
@@ -50,6 +51,13 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bench->add_option("--repeats", bench_options.repeats, "Timed runs (median reported)")
       ->capture_default_str();
+
+  CLI::App* export_cmd =
+      app.add_subcommand("export", "Write the cat of a model file for another engine");
+  scenarios::ExportOptions export_options;
+  std::string export_model, export_out;
+  export_cmd->add_option("--mjcf", export_model, "Model YAML to write as MuJoCo MJCF")->required();
+  export_cmd->add_option("--out", export_out, "Output file (written atomically; default stdout)");
 
   CLI::App* figures = app.add_subcommand("figures", "Regenerate the paper's figures 4-8");
   scenarios::FiguresOptions figures_options;
@@ -133,6 +141,13 @@ int main(int argc, char** argv) {
       if (!figure_scenarios.empty())
         figures_options.scenarios.assign(figure_scenarios.begin(), figure_scenarios.end());
       return scenarios::run_figures_command(figures_options);
+    }
+    if (*export_cmd) {
+      export_options.mjcf_model = export_model;
+      export_options.out = export_out;
+      const std::string document = scenarios::run_export(export_options);
+      if (export_out.empty()) std::cout << document;
+      return kOk;
     }
     if (*validate) return scenarios::validate_files(validate_files, overrides) ? kOk : kBadInput;
     if (*bench) {
