@@ -43,6 +43,8 @@ add_subdirectory(engine/sim)
 add_subdirectory(engine/optimize)
 add_subdirectory(render)
 add_subdirectory(scenarios)
+# The MuJoCo peer: skipped (with a configure message) where MuJoCo is not installed.
+add_subdirectory(bench/mujoco)
 if(FELIS_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

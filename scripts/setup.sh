@@ -10,6 +10,7 @@ packages=(
   libpagmo-dev libtbb-dev libboost-serialization-dev
   libosmesa6-dev libpng-dev ffmpeg gnuplot-nox
   libopenmpi-dev openmpi-bin
+  libmujoco-dev  # optional peer: bench/mujoco (the MuJoCo comparison and its drop test)
   clang-format
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
 )
