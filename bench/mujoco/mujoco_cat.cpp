@@ -20,7 +20,7 @@ constexpr int kFreeQvel = 6;
 
 }  // namespace
 
-MujocoModel::MujocoModel(const body::ModelSpec& model, const body::WorldSpec& world)
+MujocoModel::MujocoModel(const body::ModelSpec& model, const body::WorldSpec& world, bool pyramidal)
     : spec_(model), limits_only_(model), document_(body::mjcf_document(model, world)) {
   limits_only_.knee_ankle.enabled = false;
   // Loaded from memory: a virtual file system holding the one document (mjVFS is ~2 MB: heap).
@@ -42,6 +42,7 @@ MujocoModel::MujocoModel(const body::ModelSpec& model, const body::WorldSpec& wo
   }
   // felis's soft limits replace MuJoCo's limit constraint (MujocoCat::step).
   model_->opt.disableflags |= mjDSBL_LIMIT;
+  if (pyramidal) model_->opt.cone = mjCONE_PYRAMIDAL;
 }
 
 MujocoModel::~MujocoModel() { mj_deleteModel(model_); }

@@ -18,8 +18,9 @@ namespace felis::mujoco {
 // The compiled MuJoCo model of one cat on one world (mj_loadXML of the exported document).
 class MujocoModel {
  public:
-  // Throws std::runtime_error with MuJoCo's message if the document does not load.
-  MujocoModel(const body::ModelSpec& model, const body::WorldSpec& world);
+  // Throws std::runtime_error with MuJoCo's message if the document does not load. pyramidal:
+  // MuJoCo's default friction cone instead of the exported elliptic one (for timing).
+  MujocoModel(const body::ModelSpec& model, const body::WorldSpec& world, bool pyramidal = false);
   ~MujocoModel();
   MujocoModel(const MujocoModel&) = delete;
   MujocoModel& operator=(const MujocoModel&) = delete;

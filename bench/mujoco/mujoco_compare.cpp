@@ -85,6 +85,7 @@ int main(int argc, char** argv) {
     const scenarios::ScenarioSpec spec = scenarios::load_scenario(scenario_file);
     const scenarios::StepRecording recording = scenarios::record_full_run(spec, steps);
     const mujoco::MujocoModel mujoco_model(spec.episode.model, spec.episode.world);
+    const mujoco::MujocoModel pyramidal_model(spec.episode.model, spec.episode.world, true);
 
     // The rounds alternate the engines, and the ratio is the median of the rounds' ratios, so
     // that a change of load on the machine hits both sides of a ratio alike.
@@ -92,6 +93,7 @@ int main(int argc, char** argv) {
     zero.torques.assign(steps, sim::JointTorques{});
     std::vector<double> bullet_seconds, mujoco_seconds, ratios;
     std::vector<double> bare_bullet_seconds, bare_mujoco_seconds, bare_ratios;
+    std::vector<double> pyramidal_ratios, bare_pyramidal_ratios;
     double bullet_x = 0.0;
     MujocoReplay mujoco_run;
     for (int r = 0; r < repeats; ++r) {
@@ -103,12 +105,18 @@ int main(int argc, char** argv) {
       mujoco_seconds.push_back(thread_cpu_seconds() - start);
       ratios.push_back(bullet_seconds.back() / mujoco_seconds.back());
       start = thread_cpu_seconds();
+      replay_in_mujoco(pyramidal_model, recording);
+      pyramidal_ratios.push_back(bullet_seconds.back() / (thread_cpu_seconds() - start));
+      start = thread_cpu_seconds();
       scenarios::replay_physics(spec, zero);
       bare_bullet_seconds.push_back(thread_cpu_seconds() - start);
       start = thread_cpu_seconds();
       replay_in_mujoco(mujoco_model, zero);
       bare_mujoco_seconds.push_back(thread_cpu_seconds() - start);
       bare_ratios.push_back(bare_bullet_seconds.back() / bare_mujoco_seconds.back());
+      start = thread_cpu_seconds();
+      replay_in_mujoco(pyramidal_model, zero);
+      bare_pyramidal_ratios.push_back(bare_bullet_seconds.back() / (thread_cpu_seconds() - start));
     }
     // Where the recorded (= Bullet-replayed) run ended, for comparison with MuJoCo's replay.
     body::CatBody bullet(spec.episode.model, spec.episode.world);
@@ -130,10 +138,13 @@ int main(int argc, char** argv) {
          "  # CatBody, the recorded torques (felis bench's replay)\n";
     y += "mujoco_steps_per_s: " + fixed(mujoco_rate, 0) + "  # the exported MJCF, same torques\n";
     y += "mujoco_over_bullet: " + fixed(median(ratios), 3) + "  # median of the rounds' ratios\n";
+    y += "mujoco_pyramidal_over_bullet: " + fixed(median(pyramidal_ratios), 3) +
+         "  # MuJoCo's default friction cone instead of the exported elliptic one\n";
     y += "bare_bullet_steps_per_s: " + fixed(steps / median(bare_bullet_seconds), 0) +
          "  # zero torques: both cats collapse and lie\n";
     y += "bare_mujoco_steps_per_s: " + fixed(steps / median(bare_mujoco_seconds), 0) + "\n";
     y += "bare_mujoco_over_bullet: " + fixed(median(bare_ratios), 3) + "\n";
+    y += "bare_mujoco_pyramidal_over_bullet: " + fixed(median(bare_pyramidal_ratios), 3) + "\n";
     y += "bullet_final_torso: [" + fixed(bullet_torso[0], 4) + ", " + fixed(bullet_torso[1], 4) +
          ", " + fixed(bullet_torso[2], 4) + "]  # m, x y z\n";
     y += "mujoco_final_torso: [" + fixed(mujoco_run.torso[0], 4) + ", " +
