@@ -235,9 +235,9 @@ std::vector<FlightSample> fly_in_mujoco(const body::ModelSpec& model,
 // Tolerance: both engines integrate with a first-order (semi-implicit Euler) step, so each one's
 // error at dt is, to leading order, twice the change from dt to dt / 2 (Richardson). Two engines
 // computing the same continuous motion differ by at most the sum of their two errors; we allow
-// twice that for what the leading-order estimate leaves out (higher-order terms; the engines'
-// different orders of velocity and position updates make their errors of opposite sign, so the
-// difference is the full sum).
+// twice that for what the leading-order estimate leaves out (the higher-order terms): the
+// engines' differences come close to the full sum of the two estimates (about half of this
+// tolerance), so there is no room for a tighter bound.
 TEST(MujocoCat, AirborneCatMovesAsInBullet) {
   scenarios::ScenarioSpec spec = passive_walk_cat();
   body::WorldSpec world = spec.episode.world;
