@@ -6,6 +6,7 @@ felis_library(felis_config
     scalar_syntax.cpp
     yaml_syntax_error.cpp
     document_state.cpp
+    base_file.cpp
     document.cpp
     map_reader.cpp
     overrides.cpp
@@ -16,6 +17,7 @@ felis_test(felis_config_test
     closest_name_test.cpp
     scalar_syntax_test.cpp
     yaml_syntax_error_test.cpp
+    base_file_test.cpp
     document_test.cpp
     map_reader_test.cpp
     overrides_test.cpp

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <utility>
 
+#include "scenarios/config/base_file.hpp"
 #include "scenarios/config/document_state.hpp"
 #include "scenarios/config/yaml_syntax_error.hpp"
 
@@ -43,9 +44,10 @@ void check_keys(const detail::DocumentState& document, const YAML::Node& node, i
 
 }  // namespace
 
-Document::Document(std::shared_ptr<detail::DocumentState> state) : state_(std::move(state)) {}
+namespace detail {
 
-Document Document::load(const std::filesystem::path& file) {
+std::shared_ptr<DocumentState> load_document_state(
+    const std::filesystem::path& file, const std::vector<std::filesystem::path>& chain) {
   const std::string name = file.string();
   std::error_code error;
   if (!std::filesystem::exists(file, error)) {
@@ -58,11 +60,13 @@ Document Document::load(const std::filesystem::path& file) {
   if (!stream) throw ConfigError(name, 0, 0, "cannot read file: " + name);
   std::ostringstream text;
   text << stream.rdbuf();
-  return parse(text.str(), name);
+  return parse_document_state(text.str(), name, chain);
 }
 
-Document Document::parse(const std::string& text, const std::string& pretend_path) {
-  auto state = std::make_shared<detail::DocumentState>();
+std::shared_ptr<DocumentState> parse_document_state(
+    const std::string& text, const std::string& pretend_path,
+    const std::vector<std::filesystem::path>& chain) {
+  auto state = std::make_shared<DocumentState>();
   state->file = pretend_path;
   state->directory = std::filesystem::path(pretend_path).parent_path();
   std::vector<YAML::Node> documents;
@@ -78,7 +82,20 @@ Document Document::parse(const std::string& text, const std::string& pretend_pat
   }
   state->root.reset(documents.empty() ? YAML::Node(YAML::NodeType::Null) : documents.front());
   check_keys(*state, state->root, 0);
-  return Document(std::move(state));
+  merge_base_file(*state, chain);
+  return state;
+}
+
+}  // namespace detail
+
+Document::Document(std::shared_ptr<detail::DocumentState> state) : state_(std::move(state)) {}
+
+Document Document::load(const std::filesystem::path& file) {
+  return Document(detail::load_document_state(file, {}));
+}
+
+Document Document::parse(const std::string& text, const std::string& pretend_path) {
+  return Document(detail::parse_document_state(text, pretend_path, {}));
 }
 
 MapReader Document::root() const {
@@ -90,6 +107,7 @@ MapReader Document::root() const {
     }
     root_state_ = std::make_shared<detail::MapState>();
     root_state_->document = state_;
+    root_state_->file = state_->file;
     root_state_->node.reset(root);
     root_state_->mark = state_->position_of(root, {1, 1});
   }

@@ -15,6 +15,28 @@ const OverrideOrigin* DocumentState::override_of(const YAML::Node& node) const {
   return nullptr;
 }
 
+namespace {
+
+const SourceFile* included_source(const DocumentState& document, const YAML::Node& node) {
+  if (!node.IsDefined()) return nullptr;
+  for (const IncludedNode& included : document.included) {
+    if (included.node.is(node)) return included.source.get();
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+const std::string& DocumentState::file_of(const YAML::Node& node) const {
+  const SourceFile* source = included_source(*this, node);
+  return source ? source->file : file;
+}
+
+const std::filesystem::path& DocumentState::directory_of(const YAML::Node& node) const {
+  const SourceFile* source = included_source(*this, node);
+  return source ? source->directory : directory;
+}
+
 SourceMark DocumentState::position_of(const YAML::Node& node, SourceMark fallback) const {
   if (const OverrideOrigin* origin = override_of(node)) return origin->mark;
   if (!node.IsDefined() || node.IsNull()) return fallback;
@@ -24,9 +46,10 @@ SourceMark DocumentState::position_of(const YAML::Node& node, SourceMark fallbac
 void DocumentState::fail_at(const YAML::Node& node, SourceMark fallback,
                             const std::string& message) const {
   if (const OverrideOrigin* origin = override_of(node)) {
-    throw ConfigError(file, origin->mark, message + " (from --set " + origin->argument + ")");
+    throw ConfigError(origin->file, origin->mark,
+                      message + " (from --set " + origin->argument + ")");
   }
-  throw ConfigError(file, position_of(node, fallback), message);
+  throw ConfigError(file_of(node), position_of(node, fallback), message);
 }
 
 std::string describe(const YAML::Node& node) {

@@ -126,10 +126,16 @@ std::optional<Entry> take(detail::MapState& state, const std::string& key) {
   return entry;
 }
 
+/// Throws at the map itself; an absent (optional) map reports at its parent, in its parent's file.
+[[noreturn]] void fail_on_map(const detail::MapState& state, const std::string& message) {
+  if (!state.node.IsDefined()) throw ConfigError(state.file, state.mark, message);
+  state.document->fail_at(state.node, state.mark, message);
+}
+
 [[noreturn]] void fail_missing(const detail::MapState& state, const std::string& key) {
   std::string message = "missing required key '" + key + "'";
   if (!state.name.empty()) message += " in '" + state.name + "'";
-  state.document->fail_at(state.node, state.mark, message);
+  fail_on_map(state, message);
 }
 
 ValueCheck check_of(const detail::MapState& state, const Entry& entry) {
@@ -166,6 +172,7 @@ std::shared_ptr<detail::MapState> make_child(const detail::MapState& parent, YAM
   auto child = std::make_shared<detail::MapState>();
   child->document = parent.document;
   child->mark = parent.document->position_of(node, fallback);
+  child->file = node.IsDefined() ? parent.document->file_of(node) : parent.file;
   child->node.reset(node);  // reset(): operator= would write through to the tree
   child->name = std::move(name);
   return child;
@@ -329,7 +336,8 @@ std::filesystem::path MapReader::path(const std::string& key, PathCheck check) {
   const std::string& text = value.scalar("a file path");
   if (text.empty()) value.fail("expected a file path, got an empty string");
   const detail::OverrideOrigin* origin = state_->document->override_of(entry.value);
-  const std::filesystem::path base = origin ? origin->path_base : state_->document->directory;
+  const std::filesystem::path base =
+      origin ? origin->path_base : state_->document->directory_of(entry.value);
   const std::filesystem::path written(text);
   const std::filesystem::path resolved =
       written.is_absolute() ? written.lexically_normal() : (base / written).lexically_normal();
@@ -412,7 +420,7 @@ void MapReader::ignore(const std::string& key) const { take(*state_, key); }
 
 void MapReader::fail(const std::string& key, const std::string& message) const {
   const std::optional<Entry> entry = find_entry(state_->node, key);
-  if (!entry) state_->document->fail_at(state_->node, state_->mark, message);
+  if (!entry) fail_on_map(*state_, message);
   check_of(*state_, *entry).fail(message);
 }
 
@@ -424,9 +432,7 @@ void MapReader::fail_at_element(const std::string& key, std::size_t index,
   state_->document->fail_at(entry->value[index], sequence_mark, message);
 }
 
-void MapReader::fail(const std::string& message) const {
-  state_->document->fail_at(state_->node, state_->mark, message);
-}
+void MapReader::fail(const std::string& message) const { fail_on_map(*state_, message); }
 
 namespace {
 
@@ -483,7 +489,7 @@ SourceMark MapReader::mark(const std::string& key) const {
   return state_->document->position_of(entry->value, key_mark);
 }
 
-const std::string& MapReader::file() const { return state_->document->file; }
+const std::string& MapReader::file() const { return state_->file; }
 
 const std::string& MapReader::name() const { return state_->name; }
 

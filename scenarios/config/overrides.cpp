@@ -74,9 +74,16 @@ SourceMark value_position(const detail::DocumentState& document, const YAML::Nod
   return document.position_of(value, document.position_of(key, fallback));
 }
 
+/// `skip_segments`: leading key segments that named this document from another one ("model").
 void apply_one(detail::DocumentState& document, const std::string& argument,
-               const std::filesystem::path& path_base) {
+               const std::filesystem::path& path_base, std::size_t skip_segments) {
   ParsedArgument parsed = parse_argument(argument);
+  if (parsed.segments.size() <= skip_segments) {
+    fail_argument(argument, 1,
+                  "expected a key inside '" + dotted(parsed.segments, skip_segments) + "'");
+  }
+  parsed.segments.erase(parsed.segments.begin(),
+                        parsed.segments.begin() + static_cast<std::ptrdiff_t>(skip_segments));
   const std::string prefix = "--set " + argument + ": ";
   if (document.root.IsNull()) document.root.reset(YAML::Node(YAML::NodeType::Map));
   // Note: YAML::Node::operator= writes through to the tree; reset() rebinds a handle.
@@ -87,7 +94,8 @@ void apply_one(detail::DocumentState& document, const std::string& argument,
     const bool last = i + 1 == parsed.segments.size();
     const std::string where =
         i == 0 ? std::string("the top level") : "'" + dotted(parsed.segments, i) + "'";
-    detail::OverrideOrigin origin{YAML::Node(), container_mark, argument, path_base};
+    detail::OverrideOrigin origin{YAML::Node(), container_mark, document.file_of(container),
+                                  argument, path_base};
     if (container.IsSequence()) {
       const std::optional<long long> index = parse_yaml_integer(segment);
       if (!index || *index < 0 || static_cast<std::size_t>(*index) >= container.size()) {
@@ -99,6 +107,7 @@ void apply_one(detail::DocumentState& document, const std::string& argument,
       const SourceMark element_mark = document.position_of(element, container_mark);
       if (last) {
         origin.mark = element_mark;
+        origin.file = document.file_of(element);
         element = parsed.value;
         record_origin(document, parsed.value, origin);
         return;
@@ -127,6 +136,7 @@ void apply_one(detail::DocumentState& document, const std::string& argument,
     if (last) {
       if (found) {
         origin.mark = value_position(document, found_key, found_value, container_mark);
+        origin.file = document.file_of(found_key);
       }
       container[segment] = parsed.value;
       record_origin(document, parsed.value, origin);
@@ -157,7 +167,29 @@ void apply_overrides(Document& document, const std::vector<std::string>& set_arg
   const std::filesystem::path base = path_base == OverridePathBase::working_directory
                                          ? std::filesystem::current_path()
                                          : state.directory;
-  for (const std::string& argument : set_arguments) apply_one(state, argument, base);
+  for (const std::string& argument : set_arguments) apply_one(state, argument, base, 0);
+}
+
+bool names_nested_document(const std::string& argument, const std::string& key) {
+  return argument.rfind(key + ".", 0) == 0;
+}
+
+OverrideSplit split_overrides(const std::vector<std::string>& set_arguments,
+                              const std::string& key) {
+  OverrideSplit split;
+  for (const std::string& argument : set_arguments) {
+    (names_nested_document(argument, key) ? split.nested : split.own).push_back(argument);
+  }
+  return split;
+}
+
+void apply_nested_overrides(Document& document, const std::vector<std::string>& set_arguments,
+                            OverridePathBase path_base) {
+  detail::DocumentState& state = document.state();
+  const std::filesystem::path base = path_base == OverridePathBase::working_directory
+                                         ? std::filesystem::current_path()
+                                         : state.directory;
+  for (const std::string& argument : set_arguments) apply_one(state, argument, base, 1);
 }
 
 }  // namespace felis::config

@@ -29,4 +29,20 @@ enum class OverridePathBase {
 void apply_overrides(Document& document, const std::vector<std::string>& set_arguments,
                      OverridePathBase path_base = OverridePathBase::working_directory);
 
+/// `--set` arguments split by whether they reach into a file that `key` names: with key "model",
+/// `model.torso.mass=4.4` is nested (it edits the model file), `model=other.yaml` and
+/// `duration=5` are the document's own.
+struct OverrideSplit {
+  std::vector<std::string> own;     ///< For the document itself (apply_overrides()).
+  std::vector<std::string> nested;  ///< For the named file (apply_nested_overrides()).
+};
+OverrideSplit split_overrides(const std::vector<std::string>& set_arguments,
+                              const std::string& key);
+
+/// Applies arguments `key.rest=value` (from split_overrides().nested) to the document that `key`
+/// names, as `rest=value`. Messages quote the argument as typed and point into that document (or
+/// the base file a value came from).
+void apply_nested_overrides(Document& document, const std::vector<std::string>& set_arguments,
+                            OverridePathBase path_base = OverridePathBase::working_directory);
+
 }  // namespace felis::config
