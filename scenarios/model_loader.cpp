@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "scenarios/config/document.hpp"
+#include "scenarios/config/overrides.hpp"
+#include "scenarios/muscle_loader.hpp"
 
 namespace felis::scenarios {
 namespace {
@@ -88,6 +90,18 @@ body::ModelSpec load_model(const std::filesystem::path& file) {
   MapReader root = doc.root();
   body::ModelSpec model = read_model(root);
   root.ignore("muscles");
+  root.finish();
+  return model;
+}
+
+ModelFile load_model_file(const std::filesystem::path& file,
+                          const std::vector<std::string>& model_overrides) {
+  config::Document doc = config::Document::load(file);
+  config::apply_nested_overrides(doc, model_overrides);
+  MapReader root = doc.root();
+  ModelFile model;
+  model.body = read_model(root);
+  model.muscles = read_muscles(root);
   root.finish();
   return model;
 }

@@ -65,6 +65,10 @@ muscle::MuscleParams read_muscle_params(MapReader& m) {
 std::optional<muscle::MuscleSetSpec> load_muscles(const std::filesystem::path& model_file) {
   config::Document doc = config::Document::load(model_file);
   MapReader root = doc.root();
+  return read_muscles(root);
+}
+
+std::optional<muscle::MuscleSetSpec> read_muscles(MapReader& root) {
   if (!root.has("muscles")) return std::nullopt;
   MapReader muscles = root.map("muscles");
   MapReader limbs[2] = {muscles.map("forelimb"), muscles.map("hindlimb")};

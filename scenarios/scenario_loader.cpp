@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "engine/neural/gait_presets.hpp"
 #include "engine/neural/phase_shaping.hpp"
@@ -147,15 +148,18 @@ std::filesystem::path run_output_dir(const std::string& out, const std::string& 
 ScenarioSpec load_scenario(const std::filesystem::path& file,
                            const std::vector<std::string>& overrides) {
   config::Document doc = config::Document::load(file);
-  config::apply_overrides(doc, overrides);
+  // `--set model.torso.mass=4.4` edits the model file the scenario names, not the scenario.
+  const config::OverrideSplit split = config::split_overrides(overrides, "model");
+  config::apply_overrides(doc, split.own);
   MapReader root = doc.root();
   ScenarioSpec spec;
   spec.file = file;
   root.choice("kind", "cat", {"cat"});
   spec.name = read_scenario_name(root);
   spec.model_file = root.path("model");
-  spec.episode.model = load_model(spec.model_file);
-  spec.muscles = load_muscles(spec.model_file);
+  ModelFile model = load_model_file(spec.model_file, split.nested);
+  spec.episode.model = model.body;
+  spec.muscles = std::move(model.muscles);
 
   sim::EpisodeSpec& ep = spec.episode;
   ep.duration = root.number_in("duration", 5.0, Range::above(0.0));

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <iterator>
 
 #include "scenarios/config/config_error.hpp"
 
@@ -194,6 +196,47 @@ TEST_F(ScenarioFiles, SetOfAMisspeltKeyIsRejected) {
 TEST_F(ScenarioFiles, SetWithBadValueIsCheckedLikeTheFile) {
   const fs::path f = write("setbad.yaml", scenario("duration: 2"));
   EXPECT_THROW(load_scenario(f, {"duration=-3"}), config::ConfigError);
+}
+
+// `--set model.<path>=value` edits the model file the scenario names, through its `base:` chain.
+TEST_F(ScenarioFiles, SetReachesIntoTheModelTheScenarioNames) {
+  write("base.yaml", "base: " + model_path() + "\nname: b\ntorso: {mass: 2.0}\n");
+  const fs::path f = write("m.yaml", "name: t\nmodel: base.yaml\ncontroller: {type: posture}\n");
+  const ScenarioSpec plain = load_scenario(f);
+  EXPECT_DOUBLE_EQ(plain.episode.model.torso.mass, 2.0);
+  const ScenarioSpec heavy = load_scenario(f, {"model.torso.mass=4.4", "duration=3"});
+  EXPECT_DOUBLE_EQ(heavy.episode.model.torso.mass, 4.4);
+  EXPECT_DOUBLE_EQ(heavy.episode.duration, 3.0);
+  // A value only the base file (cat.yaml) writes: the thigh's mass is 0.125 kg there.
+  const ScenarioSpec thigh = load_scenario(f, {"model.legs.hindlimb.segments.thigh.mass=0.2"});
+  EXPECT_DOUBLE_EQ(thigh.episode.model.legs[body::LH].segments[0].mass, 0.2);
+  EXPECT_DOUBLE_EQ(plain.episode.model.legs[body::LH].segments[0].mass, 0.125);
+  // `model=` still names another file, and a model key may follow it.
+  const ScenarioSpec other = load_scenario(f, {"model=" + model_path(), "model.torso.mass=5"});
+  EXPECT_DOUBLE_EQ(other.episode.model.torso.mass, 5.0);
+}
+
+// A bad value given with --set model.<path> is reported where the value it replaces is written:
+// here in cat.yaml (the base of the scenario's model), at the torso's `mass` value.
+TEST_F(ScenarioFiles, BadModelSetIsReportedInTheFileThatWritesTheValue) {
+  std::ifstream in(model_path());
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t torso = text.find("\ntorso:");
+  const std::size_t mass = text.find("  mass: ", torso);
+  ASSERT_NE(mass, std::string::npos);
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + mass, '\n'));
+  write("base.yaml", "base: " + model_path() + "\nname: b\n");
+  const fs::path f = write("m.yaml", "name: t\nmodel: base.yaml\ncontroller: {type: posture}\n");
+  try {
+    load_scenario(f, {"model.torso.mass=-1"});
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.file, model_path()) << e.what();
+    EXPECT_EQ(e.line, line) << e.what();
+    EXPECT_EQ(e.column, 9) << e.what();  // "  mass: " is 8 characters
+    EXPECT_NE(e.message.find("(from --set model.torso.mass=-1)"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_scenario(f, {"model.torso.mas=1"}), config::ConfigError);
 }
 
 }  // namespace

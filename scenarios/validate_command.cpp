@@ -6,7 +6,6 @@
 #include "scenarios/config/document.hpp"
 #include "scenarios/model_loader.hpp"
 #include "scenarios/muscle_bench_scenario.hpp"
-#include "scenarios/muscle_loader.hpp"
 #include "scenarios/optimize_loader.hpp"
 #include "scenarios/parameter_file.hpp"
 #include "scenarios/scenario_loader.hpp"
@@ -33,8 +32,7 @@ bool validate_files(const std::vector<std::string>& files,
     try {
       const std::string kind = file_kind(file);
       if (kind == "model") {
-        load_model(file);
-        load_muscles(file);
+        load_model_file(file);
       } else if (kind == "optimization") {
         load_optimize_spec(file, overrides);
       } else if (kind == "parameters") {
