@@ -40,6 +40,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> validate_files;
   validate->add_option("files", validate_files, "YAML files (scenario, model, ...)")->required();
   validate->add_option("--set", overrides, "Override a scalar: dotted.key=value (repeatable)");
+  std::string validate_get;
+  validate->add_option("--get", validate_get,
+                       "Print the value of dotted.key (one file; model.<path> reads a "
+                       "scenario's model) instead of 'ok'");
 
   CLI::App* bench = app.add_subcommand("bench", "Measure simulation speed (prints YAML)");
   scenarios::BenchOptions bench_options;
@@ -134,7 +138,13 @@ int main(int argc, char** argv) {
         figures_options.scenarios.assign(figure_scenarios.begin(), figure_scenarios.end());
       return scenarios::run_figures_command(figures_options);
     }
-    if (*validate) return scenarios::validate_files(validate_files, overrides) ? kOk : kBadInput;
+    if (*validate) {
+      if (!validate_get.empty() && validate_files.size() != 1) {
+        std::cerr << "felis validate: --get reads one file, got " << validate_files.size() << "\n";
+        return kBadInput;
+      }
+      return scenarios::validate_files(validate_files, overrides, validate_get) ? kOk : kBadInput;
+    }
     if (*bench) {
       bench_options.scenario = bench_scenario;
       std::cout << scenarios::run_bench(bench_options);

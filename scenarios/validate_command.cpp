@@ -4,6 +4,7 @@
 
 #include "scenarios/config/config_error.hpp"
 #include "scenarios/config/document.hpp"
+#include "scenarios/config_value.hpp"
 #include "scenarios/model_loader.hpp"
 #include "scenarios/muscle_bench_scenario.hpp"
 #include "scenarios/optimize_loader.hpp"
@@ -26,7 +27,7 @@ std::string file_kind(const std::string& file) {
 }  // namespace
 
 bool validate_files(const std::vector<std::string>& files,
-                    const std::vector<std::string>& overrides) {
+                    const std::vector<std::string>& overrides, const std::string& get_key) {
   bool all_ok = true;
   for (const std::string& file : files) {
     try {
@@ -42,7 +43,11 @@ bool validate_files(const std::vector<std::string>& files,
       } else {
         load_scenario(file, overrides);
       }
-      std::cout << file << ": ok (" << kind << ")\n";
+      if (get_key.empty()) {
+        std::cout << file << ": ok (" << kind << ")\n";
+      } else {
+        std::cout << config_value(file, overrides, get_key) << "\n";
+      }
     } catch (const config::ConfigError& e) {
       std::cerr << e.what() << "\n";
       all_ok = false;
