@@ -17,33 +17,38 @@ felis=${FELIS:-build/felis}
 common=()
 [ -n "$params" ] && common=(--set "controller.params=$params")
 mkdir -p "$out"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
 
-# The gait configs' model with the torso mass scaled (the model file is the one walk.yaml names).
-model=$(sed -n 's/^model: *\([^ #]*\).*/\1/p' "$dir/walk.yaml")
-model_path=$dir/$model
-mass=$(sed -n '/^torso:/,/^[a-z]/s/^  mass: *\([0-9.]*\).*/\1/p' "$model_path")
-for scale in 0.9 1.1; do
-  new=$(awk -v m="$mass" -v s="$scale" 'BEGIN { printf "%.4f", m * s }')
-  sed "/^torso:/,/^[a-z]/s/^  mass: *[0-9.]*/  mass: $new/" "$model_path" > "$tmp/model_$scale.yaml"
-  grep -q "^  mass: $new" "$tmp/model_$scale.yaml" || { echo "robustness: no torso mass in $model_path" >&2; exit 1; }
-done
+# The torso mass of the model a gait's scenario names (through its base: chain), times a factor,
+# to four decimals: given back with --set model.torso.mass, so no model file is copied or edited.
+scaled_mass() {
+  local mass
+  mass=$("$felis" validate "$dir/$1.yaml" "${common[@]}" --get model.torso.mass)
+  python3 -c "import sys; print('%.4f' % (float(sys.argv[1]) * float(sys.argv[2])))" "$mass" "$2"
+}
 
-cases=(
-  "nominal|"
-  "friction_0.6|--set terrain.friction=0.6"
-  "friction_1.2|--set terrain.friction=1.2"
-  "torso_mass_-10%|--set model=$tmp/model_0.9.yaml"
-  "torso_mass_+10%|--set model=$tmp/model_1.1.yaml"
-  "perturbed_start|--set start.drop_height=0.01 --set start.velocity=[0,0.1,0]"
-)
-value() { sed -n "s/^$1: *//p" "$2"; }
+# A top-level scalar of summary.yaml ("key: value" lines).
+value() {
+  local key rest
+  while IFS=': ' read -r key rest; do
+    if [ "$key" = "$1" ]; then
+      echo "$rest"
+      return
+    fi
+  done < "$2"
+}
 {
   echo "| gait | case | survived (s of 60) | fell | distance (m) | steady speed (m/s) | stride frequency (Hz) |"
   echo "|---|---|---|---|---|---|---|"
 } > "$out/robustness.md"
 for gait in walk slow trot; do
+  cases=(
+    "nominal|"
+    "friction_0.6|--set terrain.friction=0.6"
+    "friction_1.2|--set terrain.friction=1.2"
+    "torso_mass_-10%|--set model.torso.mass=$(scaled_mass "$gait" 0.9)"
+    "torso_mass_+10%|--set model.torso.mass=$(scaled_mass "$gait" 1.1)"
+    "perturbed_start|--set start.drop_height=0.01 --set start.velocity=[0,0.1,0]"
+  )
   for entry in "${cases[@]}"; do
     name=${entry%%|*}
     args=${entry#*|}
