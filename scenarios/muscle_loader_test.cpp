@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "engine/body/model_spec.hpp"
-#include "engine/muscle/cat_muscles.hpp"
+#include "engine/muscle/mtu.hpp"
 #include "scenarios/config/config_error.hpp"
 
 namespace felis::scenarios {
@@ -32,25 +32,42 @@ TEST(MuscleLoader, CatHasTwentyMusclesMirroredAsWritten) {
   EXPECT_NEAR(bfp.geometry.crossings[1].phi_ref, M_PI / 2, 1e-12);
 }
 
-// engine/muscle keeps a built-in copy of the cat's muscles for its own tests: it must match.
-TEST(MuscleLoader, BuiltInCopyMatchesTheModelFile) {
+// Activation at which a muscle holds `torque` [N m] isometrically at the reference posture.
+double holding_activation(const muscle::MuscleSpec& m, double torque) {
+  const double l_mtu = m.params.l_slack + m.params.l_opt;
+  const double arm = m.geometry.crossings[0].r * m.geometry.crossings[0].rho;
+  double lo = 0.01, hi = 1.0;
+  if (muscle::equilibrium_state(m.params, l_mtu, hi).force * arm < torque) return 2.0;  // too weak
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (muscle::equilibrium_state(m.params, l_mtu, mid).force * arm < torque ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// The cat's muscles (configs/models/cat.yaml, the one place they are written) hold it standing.
+TEST(StandingStrength, StanceMusclesHoldTheCatAtModerateActivation) {
   const auto set = load_muscles(kCat);
-  const muscle::MuscleSetSpec copy = muscle::default_cat_muscle_set();
-  ASSERT_EQ(copy.muscles.size(), set->muscles.size());
-  for (std::size_t i = 0; i < copy.muscles.size(); ++i) {
-    const auto &a = set->muscles[i], &b = copy.muscles[i];
-    EXPECT_EQ(a.name, b.name);
-    EXPECT_DOUBLE_EQ(a.params.f_max, b.params.f_max) << a.name;
-    EXPECT_DOUBLE_EQ(a.params.l_opt, b.params.l_opt) << a.name;
-    EXPECT_DOUBLE_EQ(a.params.l_slack, b.params.l_slack) << a.name;
-    EXPECT_DOUBLE_EQ(a.params.v_max, b.params.v_max) << a.name;
-    ASSERT_EQ(a.geometry.num_crossings, b.geometry.num_crossings) << a.name;
-    for (int c = 0; c < a.geometry.num_crossings; ++c) {
-      EXPECT_EQ(a.geometry.crossings[c].joint, b.geometry.crossings[c].joint) << a.name;
-      EXPECT_DOUBLE_EQ(a.geometry.crossings[c].r, b.geometry.crossings[c].r) << a.name;
-      EXPECT_EQ(a.geometry.crossings[c].sign, b.geometry.crossings[c].sign) << a.name;
-      EXPECT_NEAR(a.geometry.crossings[c].phi_ref, b.geometry.crossings[c].phi_ref, 1e-12);
-    }
+  ASSERT_TRUE(set);
+  // Joint loads of a foot force F in the reference posture (the brief's geometry): forelimb
+  // (F = 11 N) +0.036 F shoulder, -0.019 F elbow, -0.012 F wrist; hindlimb (F = 9 N) +0.063 F knee
+  // and -0.022 F ankle. The ankle load is held by the knee-ankle spring, which loads the knee with
+  // the same torque, so VA holds (0.063 + 0.022) F.
+  struct Need {
+    int leg, k;
+    double torque;
+    const char* what;
+  };
+  const Need needs[] = {
+      {0, 0, 0.036 * 11.0, "SF holds shoulder"},
+      {0, 3, 0.019 * 11.0, "EE holds elbow"},
+      {0, 4, 0.012 * 11.0, "WF holds wrist"},
+      {2, 3, (0.063 + 0.022) * 9.0, "VA holds knee"},
+  };
+  for (const Need& n : needs) {
+    const double a = holding_activation(set->muscles[muscle::muscle_index(n.leg, n.k)], n.torque);
+    EXPECT_GE(a, 0.2) << n.what;
+    EXPECT_LE(a, 0.5) << n.what;
   }
 }
 

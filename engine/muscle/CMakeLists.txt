@@ -1,11 +1,11 @@
-# engine/muscle: Hill-type muscle-tendon units, geometry, the cat's muscle set, bench protocols.
+# engine/muscle: Hill-type muscle-tendon units, geometry, the 20-muscle set, bench protocols.
+# (The cat's muscle numbers live in configs/models/cat.yaml only.)
 felis_library(felis_muscle
   SOURCES
     curves.cpp
     mtu.cpp
     geometry.cpp
     muscle_set.cpp
-    cat_muscles.cpp
     bench_protocol.cpp
   DEPS)
 

@@ -1,20 +1,22 @@
-// Cost of the muscles per physics step: the 20-muscle cat set stepped at dt = 1 ms under a
-// walking-like pattern (moving joints, alternating stimulation). Reported as ns per muscle-step.
+// Cost of the muscles per physics step: a 20-muscle set (test_muscle_set.hpp: the layout's
+// muscles with round numbers; the cat's own set is timed on a recorded walk by BM_WalkMuscles in
+// bench/) stepped at dt = 1 ms under a walking-like pattern (moving joints, alternating
+// stimulation). Reported as ns per muscle-step.
 #include <benchmark/benchmark.h>
 
 #include <array>
 #include <cmath>
 #include <vector>
 
-#include "engine/muscle/cat_muscles.hpp"
 #include "engine/muscle/mtu.hpp"
+#include "engine/muscle/test_muscle_set.hpp"
 
 namespace felis::muscle {
 namespace {
 
-void BM_CatMuscleSetStep(benchmark::State& state) {
-  MuscleSet set(default_cat_muscle_set());
-  const auto q_ref = cat_reference_posture();
+void BM_MuscleSetStep(benchmark::State& state) {
+  MuscleSet set(testing::test_muscle_set());
+  const auto q_ref = testing::test_reference_posture();
   set.init(q_ref.data(), 0.05);
   // Inputs of a 1 s "gait cycle" precomputed, so that only the muscles are timed.
   constexpr int kCycle = 1000;
@@ -37,7 +39,7 @@ void BM_CatMuscleSetStep(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()) * kNumMuscles,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_CatMuscleSetStep);
+BENCHMARK(BM_MuscleSetStep);
 
 void BM_SingleMtuStep(benchmark::State& state) {
   MuscleParams p;

@@ -1,5 +1,6 @@
-// The cat's 20-muscle set: layout, initialisation without transients, torque assembly, and the
-// standing strength check of docs/model.md (Muscles).
+// The 20-muscle set: layout, initialisation without transients and torque assembly, on the
+// made-up set of test_muscle_set.hpp. (The cat's own numbers, and the standing strength check of
+// docs/model.md (Muscles), are tested where they are written: scenarios/muscle_loader_test.cpp.)
 #include "engine/muscle/muscle_set.hpp"
 
 #include <gtest/gtest.h>
@@ -7,10 +8,15 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "engine/muscle/cat_muscles.hpp"
+#include "engine/muscle/test_muscle_set.hpp"
 
 namespace felis::muscle {
 namespace {
+
+using testing::kArm;
+using testing::kBfpKneeArm;
+using testing::test_muscle_set;
+using testing::test_reference_posture;
 
 TEST(Layout, LegsAndMuscleIndices) {
   EXPECT_EQ(first_muscle(0), 0);
@@ -29,8 +35,8 @@ TEST(Layout, LegsAndMuscleIndices) {
   }
 }
 
-TEST(Spec, DefaultCatSetHasTheNamedMusclesInOrder) {
-  const MuscleSetSpec spec = default_cat_muscle_set();
+TEST(Spec, TestSetHasTheNamedMusclesInOrder) {
+  const MuscleSetSpec spec = test_muscle_set();
   ASSERT_EQ(spec.muscles.size(), 20u);
   for (int i = 0; i < kNumMuscles; ++i) {
     EXPECT_EQ(spec.muscles[i].name, muscle_short_name(i));
@@ -39,17 +45,17 @@ TEST(Spec, DefaultCatSetHasTheNamedMusclesInOrder) {
 }
 
 TEST(Spec, WrongSizeOrLegThrows) {
-  MuscleSetSpec spec = default_cat_muscle_set();
+  MuscleSetSpec spec = test_muscle_set();
   spec.muscles.pop_back();
   EXPECT_THROW(MuscleSet{spec}, std::invalid_argument);
-  spec = default_cat_muscle_set();
+  spec = test_muscle_set();
   spec.muscles[0].leg = 3;
   EXPECT_THROW(MuscleSet{spec}, std::invalid_argument);
 }
 
 TEST(MuscleSet, ReferencePostureGivesReferenceLengths) {
-  MuscleSet set(default_cat_muscle_set());
-  const auto q = cat_reference_posture();
+  MuscleSet set(test_muscle_set());
+  const auto q = test_reference_posture();
   set.init(q.data(), 0.2);
   for (int i = 0; i < kNumMuscles; ++i) {
     const MuscleParams& p = set.spec().muscles[i].params;
@@ -59,8 +65,8 @@ TEST(MuscleSet, ReferencePostureGivesReferenceLengths) {
 }
 
 TEST(MuscleSet, InitialisedAtEquilibriumHasNoForceTransient) {
-  MuscleSet set(default_cat_muscle_set());
-  const auto q = cat_reference_posture();
+  MuscleSet set(test_muscle_set());
+  const auto q = test_reference_posture();
   double stim[kNumMuscles];
   for (int i = 0; i < kNumMuscles; ++i) stim[i] = 0.05 + 0.04 * i;
   set.init(q.data(), stim);
@@ -81,36 +87,35 @@ TEST(MuscleSet, InitialisedAtEquilibriumHasNoForceTransient) {
 }
 
 TEST(MuscleSet, TorquesAreSignedArmTimesForceSummedPerJoint) {
-  MuscleSet set(default_cat_muscle_set());
-  const auto q = cat_reference_posture();
+  MuscleSet set(test_muscle_set());
+  const auto q = test_reference_posture();
   double stim[kNumMuscles];
   for (int i = 0; i < kNumMuscles; ++i) stim[i] = 0.1 + 0.03 * i;
   set.init(q.data(), stim);
   double tau[kNumJoints];
   for (int j = 0; j < kNumJoints; ++j) tau[j] = 100.0 + j;  // step() adds into this
   set.step(0.001, stim, q.data(), tau);
-  // Hand assembly from the brief's sign table with the default arms (docs/model.md (Muscles)):
+  // Hand assembly from the sign table (docs/model.md, Muscles) with the test set's arms:
   auto F = [&](int leg, int k) { return set.force(muscle_index(leg, k)); };
   for (int leg : {2, 3}) {  // hindlimbs: IP -hip, BFA +hip, BFP +hip +knee, VA -knee
-    EXPECT_NEAR(tau[3 * leg + 0] - (100.0 + 3 * leg),
-                -0.012 * F(leg, 0) + 0.015 * F(leg, 1) + 0.015 * F(leg, 2), 1e-12);
-    EXPECT_NEAR(tau[3 * leg + 1] - (101.0 + 3 * leg), 0.010 * F(leg, 2) - 0.010 * F(leg, 3), 1e-12);
+    EXPECT_NEAR(tau[3 * leg + 0] - (100.0 + 3 * leg), kArm * (-F(leg, 0) + F(leg, 1) + F(leg, 2)),
+                1e-12);
+    EXPECT_NEAR(tau[3 * leg + 1] - (101.0 + 3 * leg), kBfpKneeArm * F(leg, 2) - kArm * F(leg, 3),
+                1e-12);
     EXPECT_NEAR(tau[3 * leg + 2], 102.0 + 3 * leg, 1e-12);  // no ankle muscle
   }
   for (int leg : {0, 1}) {  // forelimbs: SF -, SE +, EF -, EE +, WF +, WE -
-    EXPECT_NEAR(tau[3 * leg + 0] - (100.0 + 3 * leg), -0.015 * F(leg, 0) + 0.015 * F(leg, 1),
-                1e-12);
-    EXPECT_NEAR(tau[3 * leg + 1] - (101.0 + 3 * leg), -0.010 * F(leg, 2) + 0.008 * F(leg, 3),
-                1e-12);
-    EXPECT_NEAR(tau[3 * leg + 2] - (102.0 + 3 * leg), 0.006 * F(leg, 4) - 0.006 * F(leg, 5), 1e-12);
+    EXPECT_NEAR(tau[3 * leg + 0] - (100.0 + 3 * leg), kArm * (-F(leg, 0) + F(leg, 1)), 1e-12);
+    EXPECT_NEAR(tau[3 * leg + 1] - (101.0 + 3 * leg), kArm * (-F(leg, 2) + F(leg, 3)), 1e-12);
+    EXPECT_NEAR(tau[3 * leg + 2] - (102.0 + 3 * leg), kArm * (F(leg, 4) - F(leg, 5)), 1e-12);
   }
 }
 
 TEST(MuscleSet, ActivationRisesAndDecaysExponentially) {
-  MuscleSetSpec spec = default_cat_muscle_set();
+  MuscleSetSpec spec = test_muscle_set();
   for (MuscleSpec& m : spec.muscles) m.params.tau_deact = 0.04;
   MuscleSet set(spec);
-  const auto q = cat_reference_posture();
+  const auto q = test_reference_posture();
   set.init(q.data(), 0.01);
   double stim[kNumMuscles];
   for (double& s : stim) s = 1.0;
@@ -125,8 +130,8 @@ TEST(MuscleSet, ActivationRisesAndDecaysExponentially) {
 }
 
 TEST(MuscleSet, AccessorsAreConsistent) {
-  MuscleSet set(default_cat_muscle_set());
-  const auto q = cat_reference_posture();
+  MuscleSet set(test_muscle_set());
+  const auto q = test_reference_posture();
   set.init(q.data(), 0.3);
   for (int i = 0; i < kNumMuscles; ++i) {
     const MuscleParams& p = set.spec().muscles[i].params;
@@ -134,42 +139,6 @@ TEST(MuscleSet, AccessorsAreConsistent) {
     // l_MTU = l_slack + l_opt and f_l ~ 1 near the optimum: the tendon takes the strain
     // eps = eps_ref sqrt(A), so l_CE / l_opt ~ 1 - (l_slack / l_opt) eps_ref sqrt(A).
     EXPECT_NEAR(set.l_ce_norm(i), 1.0 - p.l_slack / p.l_opt * 0.04 * std::sqrt(0.3), 0.005);
-  }
-}
-
-// Activation at which a muscle holds `torque` [N m] isometrically at the reference posture.
-double holding_activation(const MuscleSpec& m, double torque) {
-  const double l_mtu = m.params.l_slack + m.params.l_opt;
-  const double arm = m.geometry.crossings[0].r * m.geometry.crossings[0].rho;
-  double lo = 0.01, hi = 1.0;
-  if (equilibrium_state(m.params, l_mtu, hi).force * arm < torque) return 2.0;  // too weak
-  for (int i = 0; i < 60; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (equilibrium_state(m.params, l_mtu, mid).force * arm < torque ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
-TEST(StandingStrength, StanceMusclesHoldTheCatAtModerateActivation) {
-  // Joint loads of a foot force F in the reference posture (the brief's geometry): forelimb
-  // (F = 11 N) +0.036 F shoulder, -0.019 F elbow, -0.012 F wrist; hindlimb (F = 9 N) +0.063 F knee
-  // and -0.022 F ankle. The ankle load is held by the knee-ankle spring, which loads the knee with
-  // the same torque, so VA holds (0.063 + 0.022) F.
-  struct Need {
-    int leg, k;
-    double torque;
-    const char* what;
-  };
-  const Need needs[] = {
-      {0, 0, 0.036 * 11.0, "SF holds shoulder"},
-      {0, 3, 0.019 * 11.0, "EE holds elbow"},
-      {0, 4, 0.012 * 11.0, "WF holds wrist"},
-      {2, 3, (0.063 + 0.022) * 9.0, "VA holds knee"},
-  };
-  for (const Need& n : needs) {
-    const double a = holding_activation(cat_muscle(n.leg, n.k), n.torque);
-    EXPECT_GE(a, 0.2) << n.what;
-    EXPECT_LE(a, 0.5) << n.what;
   }
 }
 
