@@ -1,5 +1,7 @@
 #include "scenarios/validate_command.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <iostream>
 
 #include "scenarios/config/config_error.hpp"
@@ -14,13 +16,21 @@
 namespace felis::scenarios {
 namespace {
 
-// What a file is, from its top-level keys: a model has `torso`, anything else is a scenario.
+// What a file is, from its top-level keys (after its base: chain): a model has `torso`; a
+// parameter file has a `parameters` mapping, while an optimisation file names its parameter file
+// (`parameters: FILE`) or has one of its own keys; a muscle bench says `kind: muscle`.
 std::string file_kind(const std::string& file) {
   const config::Document doc = config::Document::load(file);
-  if (doc.root().has("torso")) return "model";
-  if (doc.root().has("population")) return "optimization";
-  if (doc.root().has("parameters")) return "parameters";
-  if (doc.root().has("kind") && doc.root().string("kind") == "muscle") return "muscle bench";
+  const config::MapReader root = doc.root();
+  if (root.has("torso")) return "model";
+  if (root.has("kind") && root.node()["kind"].IsScalar() &&
+      root.node()["kind"].Scalar() == "muscle")
+    return "muscle bench";
+  if (root.has("parameters") && root.node()["parameters"].IsMap()) return "parameters";
+  for (const char* key : {"parameters", "population", "generations", "algorithm", "objective",
+                          "problem", "scenarios"}) {
+    if (root.has(key)) return "optimization";
+  }
   return "scenario";
 }
 
