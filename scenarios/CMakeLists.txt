@@ -30,6 +30,12 @@ felis_test(scenarios_figures_test SOURCES run_outputs_test.cpp figures_command_t
 felis_test(optimize_command_test SOURCES optimize_loader_test.cpp optimize_command_test.cpp
            DEPS felis_optimize_command)
 
+# Every file in configs/ (and the optimiser's committed answers) through `felis validate`.
+add_test(NAME validate_configs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_configs_test.sh $<TARGET_FILE:felis>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(validate_configs PROPERTIES TIMEOUT 300)
+
 # Issue 14's done-when on the committed gait search: threads 1 = threads 2 = kill -9 + --resume.
 add_test(NAME optimize_gait_threads_and_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/optimize_gait_resume_test.sh $<TARGET_FILE:felis>
