@@ -1,4 +1,4 @@
-# Walking study (docs/walking-study.md, experiment 2): NSGA-II on the walk pattern only, with the ten
+# Walking study (docs/history/walking-study.md, experiment 2): NSGA-II on the walk pattern only, with the ten
 # S0 baselines free, C_BFP_s and C_EE widened down to 0, EE on its own symbols (G_EE_F free) and
 # G_WF_F free; readings: eq 9 negative, ee_symbols own (configs/params/explore_free_s0.yaml).
 name: study_walk_free_s0

@@ -1,5 +1,5 @@
 # Walking study, part 3: the second-lowest F1 of round 4's final generation (optimize_round4.yaml),
-# the set that runs 20 s in all three patterns (docs/walking-study.md, part 3). It steps but does
+# the set that runs 20 s in all three patterns (docs/history/walking-study.md, part 3). It steps but does
 # not walk: walk -0.01 m, slow -0.30 m, trot +1.44 m in 20 s.
 #
 # Format: under `parameters`, one entry per field of felis::reflex::ControllerParams
