@@ -2,7 +2,8 @@ cmake_minimum_required(VERSION 3.20)
 project(felis VERSION 0.1.0 LANGUAGES CXX)
 
 # felis: a neuromechanical simulator of a walking cat (see README.md).
-# Layers and what each may include: docs/architecture.md.
+# Layers: README.md, "Where things are". Only engine/body includes Bullet, only scenarios (and the
+# python bindings) yaml-cpp, only render GL, only engine/optimize pagmo.
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

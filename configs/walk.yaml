@@ -17,7 +17,7 @@ controller:
   params: params/optimized.yaml
   cpg:
     gait: walk        # inter-leg coupling pattern
-    period: 1.0687595505686596 # s, RG cycle period (the search's, docs/results.md) (the search's, docs/results.md)
+    period: 1.0687595505686596 # s, RG cycle period (the search's, docs/results.md)
     drive: 1.0         # tonic drive c of the RG neurons
     coupling_gain: 0.2
     feedback_gain: 0.0 # foot-contact entrainment of the RG (0 = off)

@@ -6,7 +6,7 @@
 #
 # Masses: no verbatim cat segment masses were at hand (Hoy & Zernicke 1985 is the usual source), so
 # each leg segment's mass is its capsule volume (solid cylinder pi r^2 L) at tissue density
-# 1060 kg/m^3 (shared/reference/neuromechanics.md section 2); the torso takes the rest of 4.0 kg.
+# 1060 kg/m^3 (mammalian muscle, Mendez & Keys 1960); the torso takes the rest of 4.0 kg.
 # Left and right legs are mirror images (the y of `attachment` changes sign).
 name: cat
 
