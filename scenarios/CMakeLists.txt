@@ -4,7 +4,7 @@ add_subdirectory(config)
 felis_library(felis_scenarios
   SOURCES model_loader.cpp scenario_loader.cpp controller_factory.cpp summary_writer.cpp
           runner.cpp bench_command.cpp bench_parts.cpp muscle_loader.cpp parameter_file.cpp
-          muscle_bench_scenario.cpp export_command.cpp
+          muscle_bench_scenario.cpp export_command.cpp config_value.cpp
           run_outputs.cpp pareto_record.cpp figures_metrics.cpp figures_command.cpp
   DEPS felis_config felis_sim felis_render)
 
@@ -21,7 +21,7 @@ set_target_properties(felis PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY
 
 felis_test(scenarios_test SOURCES model_loader_test.cpp scenario_loader_test.cpp muscle_loader_test.cpp
            parameter_file_test.cpp muscle_bench_scenario_test.cpp summary_writer_test.cpp
-           export_command_test.cpp
+           export_command_test.cpp config_value_test.cpp
            DEPS felis_scenarios)
 
 felis_test(scenarios_figures_test SOURCES run_outputs_test.cpp figures_command_test.cpp
@@ -29,6 +29,12 @@ felis_test(scenarios_figures_test SOURCES run_outputs_test.cpp figures_command_t
 
 felis_test(optimize_command_test SOURCES optimize_loader_test.cpp optimize_command_test.cpp
            DEPS felis_optimize_command)
+
+# Every file in configs/ (and the optimiser's committed answers) through `felis validate`.
+add_test(NAME validate_configs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_configs_test.sh $<TARGET_FILE:felis>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(validate_configs PROPERTIES TIMEOUT 300)
 
 # Issue 14's done-when on the committed gait search: threads 1 = threads 2 = kill -9 + --resume.
 add_test(NAME optimize_gait_threads_and_resume
