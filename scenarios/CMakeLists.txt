@@ -4,6 +4,7 @@ add_subdirectory(config)
 felis_library(felis_scenarios
   SOURCES model_loader.cpp scenario_loader.cpp controller_factory.cpp summary_writer.cpp
           runner.cpp bench_command.cpp bench_parts.cpp muscle_loader.cpp parameter_file.cpp
+          parameter_defaults.cpp
           muscle_bench_scenario.cpp
           run_outputs.cpp pareto_record.cpp figures_metrics.cpp figures_command.cpp
   DEPS felis_config felis_sim felis_render)
@@ -20,7 +21,7 @@ target_link_libraries(felis PRIVATE felis_scenarios felis_optimize_command CLI11
 set_target_properties(felis PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 felis_test(scenarios_test SOURCES model_loader_test.cpp scenario_loader_test.cpp muscle_loader_test.cpp
-           parameter_file_test.cpp muscle_bench_scenario_test.cpp summary_writer_test.cpp
+           parameter_file_test.cpp parameter_defaults_test.cpp muscle_bench_scenario_test.cpp summary_writer_test.cpp
            DEPS felis_scenarios)
 
 felis_test(scenarios_figures_test SOURCES run_outputs_test.cpp figures_command_test.cpp

@@ -3,12 +3,14 @@
 #include <cstdio>
 #include <iostream>
 
+#include "engine/common/atomic_file.hpp"
 #include "engine/optimize/mpi_world.hpp"
 #include "scenarios/bench_command.hpp"
 #include "scenarios/config/config_error.hpp"
 #include "scenarios/figures_command.hpp"
 #include "scenarios/muscle_bench_scenario.hpp"
 #include "scenarios/optimize_command.hpp"
+#include "scenarios/parameter_defaults.hpp"
 #include "scenarios/runner.hpp"
 #include "scenarios/scenario_loader.hpp"
 #include "scenarios/validate_command.hpp"
@@ -85,6 +87,16 @@ int main(int argc, char** argv) {
                      "Under mpirun: rank 0 optimises, the others evaluate (docs/cluster.md)");
   optimize->add_option("--set", optimize_options.overrides, "Override: dotted.key=value");
 
+  CLI::App* params = app.add_subcommand("params", "The controller's parameter list");
+  std::string defaults_file;
+  CLI::Option* write_defaults =
+      params
+          ->add_option("--write-defaults", defaults_file,
+                       "Write every parameter and option with its default, Table I range and "
+                       "printed value (configs/params/paper.yaml) to FILE, or to stdout")
+          ->expected(0, 1);
+  params->require_option(1);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -133,6 +145,16 @@ int main(int argc, char** argv) {
       if (!figure_scenarios.empty())
         figures_options.scenarios.assign(figure_scenarios.begin(), figure_scenarios.end());
       return scenarios::run_figures_command(figures_options);
+    }
+    if (*params && write_defaults->count() > 0) {
+      const std::string text = scenarios::default_parameter_file();
+      if (defaults_file.empty()) {
+        std::cout << text;
+      } else {
+        write_file_atomically(defaults_file, text);
+        std::cout << "felis params: wrote " << defaults_file << "\n";
+      }
+      return kOk;
     }
     if (*validate) return scenarios::validate_files(validate_files, overrides) ? kOk : kBadInput;
     if (*bench) {
