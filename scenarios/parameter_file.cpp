@@ -36,6 +36,33 @@ std::string exact(double v) {
                      (suggestion ? " (did you mean '" + *suggestion + "'?)" : ""));
 }
 
+// Under shared_table_rows: independent both symbols of a two-symbol Table I row are parameters,
+// and the second one must carry a range of its own (a file that frees only the first would
+// otherwise search half the row and leave the other half at a value nobody chose). The error
+// stands at the second symbol's entry, or at the option when the file does not list it.
+void check_independent_rows(const MapReader& parameters, const MapReader& options,
+                            const std::vector<ParameterEntry>& entries) {
+  auto entry_named = [&entries](const char* name) -> const ParameterEntry* {
+    for (const ParameterEntry& e : entries)
+      if (e.name == name) return &e;
+    return nullptr;
+  };
+  for (const reflex::SharedRow& row : reflex::shared_table_rows()) {
+    const ParameterEntry* secondary = entry_named(row.secondary);
+    if (secondary != nullptr && secondary->free) continue;
+    const ParameterEntry* primary = entry_named(row.primary);
+    std::string why = "with shared_table_rows: independent, the second symbol of Table I's row " +
+                      std::string(row.primary) + ", " + row.secondary +
+                      " is a parameter of its own and needs a range";
+    if (primary != nullptr && primary->free)
+      why += " (the row's: " + std::string(row.primary) + " has [" + num(primary->lower) + ", " +
+             num(primary->upper) + "])";
+    if (secondary != nullptr)
+      parameters.fail(row.secondary, std::string(row.secondary) + ": " + why);
+    options.fail("shared_table_rows", std::string(row.secondary) + " is not listed: " + why);
+  }
+}
+
 }  // namespace
 
 std::vector<ParameterEntry> ParameterFile::free_parameters() const {
@@ -96,6 +123,8 @@ ParameterFile load_parameter_file(const std::filesystem::path& file) {
     }
     out.options.emplace_back(name, choice);
   }
+  if (out.params.options.shared_table_rows == reflex::SharedTableRows::independent)
+    check_independent_rows(parameters, options, out.entries);
   root.finish();
   try {
     reflex::validate(reflex::resolve_shared_rows(out.params));

@@ -29,7 +29,8 @@ struct ParameterFile {
 };
 
 // Throws config::ConfigError (file:line:col): unknown parameter or option names (with a
-// suggestion), values outside their own range, lower >= upper, unknown option choices.
+// suggestion), values outside their own range, lower >= upper, unknown option choices, and under
+// shared_table_rows: independent a second symbol of a two-symbol Table I row without a range.
 ParameterFile load_parameter_file(const std::filesystem::path& file);
 
 // Sets each named parameter of `params` (names from reflex::controller_parameter_table).

@@ -64,5 +64,61 @@ TEST(ParameterFile, UnknownNameIsAnErrorWithSuggestion) {
   std::filesystem::remove(file);
 }
 
+// Under shared_table_rows: independent the second symbol of each two-symbol Table I row must carry
+// a range; the error stands at its entry (or at the option when the file omits it).
+TEST(ParameterFile, IndependentRowWithoutRangeIsAnErrorAtItsLine) {
+  const auto file = std::filesystem::temp_directory_path() / "felis_independent_params.yaml";
+  const std::string ranged_rows =
+      "  G_BFA_LS: {value: 238.2, range: [200, 400]}\n"
+      "  G_IP_LS: {value: 238.2, range: [200, 400]}\n"
+      "  G_BFA_L: {value: 1080, range: [300, 1100]}\n"
+      "  G_IP_L: {value: 1080, range: [300, 1100]}\n"
+      "  G_EF_L: {value: 543.8, range: [200, 800]}\n"
+      "  G_EE_L: {value: 543.8, range: [200, 800]}\n"
+      "  G_BFP_F: {value: 3.51, range: [3.5, 8.5]}\n"
+      "  G_VA_F: {value: 3.51, range: [3.5, 8.5]}\n"
+      "  G_BFA_F: {value: 3.455, range: [0.5, 3.5]}\n"
+      "  G_IP_F: {value: 3.455, range: [0.5, 3.5]}\n"
+      "  G_SF_Y: {value: 0.009, range: [0, 1]}\n"
+      "  G_SE_Y: {value: 0.009, range: [0, 1]}\n"
+      "  G_EF_Y: {value: 0.017, range: [0, 1]}\n"
+      "  G_EE_Y: {value: 0.017, range: [0, 1]}\n"
+      "  G_WF_Y: {value: 0.095, range: [0, 1]}\n"
+      "  G_WE_Y: {value: 0.095, range: [0, 1]}\n";
+  const std::string sf_row = "  G_SF_L: {value: 95, range: [50, 150]}\n";
+  // Every second symbol ranged: loads, 18 free.
+  std::ofstream(file) << "parameters:\n"
+                      << ranged_rows << sf_row << "  G_SE_L: {value: 50.2, range: [50, 150]}\n"
+                      << "options:\n  shared_table_rows: independent\n";
+  EXPECT_EQ(load_parameter_file(file).free_parameters().size(), 18u);
+  // G_SE_L (line 19) without a range: an error there, naming the row's range.
+  std::ofstream(file) << "parameters:\n"
+                      << ranged_rows << sf_row << "  G_SE_L: {value: 50.2}\n"
+                      << "options:\n  shared_table_rows: independent\n";
+  try {
+    load_parameter_file(file);
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.line, 19) << e.what();
+    EXPECT_EQ(e.column, 11) << e.what();  // the entry: "  G_SE_L: {" (error at the map)
+    EXPECT_NE(std::string(e.what()).find("G_SE_L"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("[50, 150]"), std::string::npos) << e.what();
+  }
+  // G_SE_L not listed at all: the error stands at the option (line 20).
+  std::ofstream(file) << "parameters:\n"
+                      << ranged_rows << sf_row << "options:\n  shared_table_rows: independent\n";
+  try {
+    load_parameter_file(file);
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.line, 20) << e.what();
+    EXPECT_NE(std::string(e.what()).find("G_SE_L is not listed"), std::string::npos) << e.what();
+  }
+  // The same file tied: the second symbol copies the first, no range needed.
+  std::ofstream(file) << "parameters:\n" << ranged_rows << sf_row << "  G_SE_L: {value: 50.2}\n";
+  EXPECT_NO_THROW(load_parameter_file(file));
+  std::filesystem::remove(file);
+}
+
 }  // namespace
 }  // namespace felis::scenarios

@@ -7,7 +7,8 @@
 name: gait_port
 algorithm: cmaes
 objective: gait
-population: 16       # 4 + 3 ln(76) for the 76 free parameters, as study4's runs
+population: 16       # 4 + 3 ln(76) for the 76 free parameters, as study4's runs (85 since issue 15 gave
+                     # the second symbols of the independent Table I rows their row's range)
 generations: 24
 seed: 1
 cmaes:

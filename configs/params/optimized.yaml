@@ -14,18 +14,18 @@ parameters:
   psi_1_F: {value: 1, range: [1, 45], paper: 1.32}
   psi_2_F: {value: 38.54168788366981, range: [5, 45], paper: 32.12}
   G_BFA_F: {value: 0.5, range: [0.5, 3.5], paper: 3.455}
-  G_IP_F: {value: 3.455}
+  G_IP_F: {value: 3.455, range: [0.5, 3.5]}
   G_BFA_L: {value: 859.9457079446786, range: [300, 1100], paper: 1080}
-  G_IP_L: {value: 1080}
+  G_IP_L: {value: 1080, range: [300, 1100]}
   l_off_BFA: {value: 0.00021504594003229183, range: [2e-04, 6e-04], paper: 0.000247}
   l_off_IP: {value: 0.000247}
   G_BFP_F: {value: 0.7269852331847505, range: [0, 8.5], paper: 3.51}
-  G_VA_F: {value: 0}
+  G_VA_F: {value: 0, range: [0, 8.5]}
   C_BFP_s: {value: 0.7660935428302973, range: [0, 1.35], paper: 0.9846}
   G_BFA_Y: {value: 0.39072571722553484, range: [0, 1]}
   G_IP_Y: {value: 0.055957220368038796, range: [0, 1]}
   G_BFA_LS: {value: 246.8440223050976, range: [0, 400], paper: 238.2}
-  G_IP_LS: {value: 0}
+  G_IP_LS: {value: 0, range: [0, 400]}
   G_VA_Y: {value: 0.428479765796453, range: [0, 1], paper: 0.836}
   C_VA: {value: 0, paper: 0.161}
   G_BFP_Y: {value: 0.9447675253855365, range: [0, 1], paper: 0.242}
@@ -33,7 +33,7 @@ parameters:
   G_BFP_FS: {value: 0.03642330695895548, range: [0, 1], paper: 0.379}
   G_SF_F: {value: 6.138199955609375, range: [3, 7], paper: 6.952}
   G_SF_L: {value: 94.74974935432995, range: [50, 150], paper: 50.2}
-  G_SE_L: {value: 50.2}
+  G_SE_L: {value: 50.2, range: [50, 150]}
   l_off_SF: {value: 0.00026799005670272787, range: [-1e-04, 3e-04], paper: 7.3e-05}
   G_SF_FA: {value: 3.2202466467565345, range: [0, 5], paper: 2.02}
   G_SE_F: {value: 155.38862065593182, range: [100, 300], paper: 255.199}
@@ -42,14 +42,14 @@ parameters:
   G_WF_F: {value: 0.89427367773941, range: [0, 1]}
   C_WF: {value: 0.3809867856226921, range: [0.2, 0.4], paper: 0.2058}
   G_SF_Y: {value: 0.07005609727977122, range: [0, 1], paper: 0.009}
-  G_SE_Y: {value: 0}
+  G_SE_Y: {value: 0, range: [0, 1]}
   G_EF_Y: {value: 0.04855377253251722, range: [0, 1], paper: 0.017}
-  G_EE_Y: {value: 0}
+  G_EE_Y: {value: 0, range: [0, 1]}
   G_EF_L: {value: 88.53030374315306, range: [0, 800], paper: 543.8}
-  G_EE_L: {value: 0}
+  G_EE_L: {value: 0, range: [0, 800]}
   l_off_EF: {value: 0}
   G_WF_Y: {value: 0.46694387005157073, range: [0, 1], paper: 0.095}
-  G_WE_Y: {value: 0}
+  G_WE_Y: {value: 0, range: [0, 1]}
   S0_IP: {value: 0.04637932376081497, range: [0.01, 0.5]}
   S0_BFA: {value: 0.3693130236307787, range: [0.01, 0.5]}
   S0_BFP: {value: 0.18567885116350785, range: [0.01, 0.5]}

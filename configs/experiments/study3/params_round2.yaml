@@ -42,20 +42,20 @@ parameters:
 
   # --- Hindlimb stance, eqs 8-11 ---
   G_BFA_F: {value: 2.9237226218631203, range: [0.5, 3.5], paper: 3.455}        # Table I force-gain row printed "G_BFA^L, G_IP^L" = G_BFA^F (eq 8)
-  G_IP_F: {value: 3.455}                                          # G_IP^f (eq 9): same row, tied to G_BFA_F
+  G_IP_F: {value: 3.455, range: [0.5, 3.5]}                                          # G_IP^f (eq 9): same row, tied to G_BFA_F
   G_BFA_L: {value: 1055.5624488815072, range: [300.0, 1100.0], paper: 1080.0} # Table I, G_BFA^L (eq 8)
-  G_IP_L: {value: 1080.0}                                         # G_IP^L (eq 9): same row, tied to G_BFA_L
+  G_IP_L: {value: 1080.0, range: [300.0, 1100.0]}                                         # G_IP^L (eq 9): same row, tied to G_BFA_L
   l_off_BFA: {value: 0.00023516378330715963, range: [0.0002, 0.0006], paper: 0.000247}  # Table I, l_off,BFA (eqs 8, 9, 12)
   l_off_IP: {value: 0.000247}                                     # not in Table I (eq 13): = l_off_BFA, as eq 9 prints l_off,BFA for IP
   G_BFP_F: {value: 0.2012971951536836, range: [0, 8.5], paper: 3.51}          # Table I, G_BFP^F (eq 10)
-  G_VA_F: {value: 0}                                           # G_VA^F (eq 11): same row, tied to G_BFP_F
+  G_VA_F: {value: 0, range: [0, 8.5]}                                           # G_VA^F (eq 11): same row, tied to G_BFP_F
   C_BFP_s: {value: 0.17040633781662431, range: [0.0, 1.35], paper: 0.9846}    # Table I "C_BFP^SE" = C_BFP^s (eq 10)
 
   # --- Hindlimb swing, eqs 12-15 ---
   G_BFA_Y: {value: 0.2621451172213049, range: [0, 1]}                       # not in Table I (eq 12): one of the 2 missing rows; mid-range
   G_IP_Y: {value: 0.13837384484687604, range: [0, 1]}                        # not in Table I (eq 13): one of the 2 missing rows; mid-range
   G_BFA_LS: {value: 4.05134574673626, range: [0, 400], paper: 238.2}   # Table I, G_BFA^{L,S} (eq 12)
-  G_IP_LS: {value: 0}                                         # G_IP^{L,S} (eq 13): same row, tied to G_BFA_LS
+  G_IP_LS: {value: 0, range: [0, 400]}                                         # G_IP^{L,S} (eq 13): same row, tied to G_BFA_LS
   G_VA_Y: {value: 0.17752886780182292, range: [0, 1], paper: 0.836}         # Table I, G_VA^Y (eq 14)
   C_VA: {value: 0.1591920629231959, range: [0, 1], paper: 0.161}           # Table I, C_VA (eq 14)
   G_BFP_Y: {value: 0.03418042789186458, range: [0, 1], paper: 0.242}        # Table I, G_BFP^Y (eq 15)
@@ -65,7 +65,7 @@ parameters:
   # --- Forelimb stance, eqs 16-21 ---
   G_SF_F: {value: 6.384087003635495, range: [3.0, 7.0], paper: 6.952}         # Table I, G_SF^F (eq 16; also eq 18 as printed)
   G_SF_L: {value: 85.94820867151374, range: [50.0, 150.0], paper: 50.2}        # Table I, G_SF^L (eqs 16, 22)
-  G_SE_L: {value: 50.2}                                           # G_SE^L (eqs 17, 23): same row, tied to G_SF_L
+  G_SE_L: {value: 50.2, range: [50.0, 150.0]}                                           # G_SE^L (eqs 17, 23): same row, tied to G_SF_L
   l_off_SF: {value: 0.0001460438921548553, range: [-0.0001, 0.0003], paper: 0.000073}  # Table I, l_off,SF (eqs 16, 17, 22, 23)
   G_SF_FA: {value: 0.0005894387746558753, range: [0, 5], paper: 2.02}          # Table I "G_SE^{F,A}" = G_SF^{F,A} of eq 16
   G_SE_F: {value: 258.0608507294589, range: [100.0, 300.0], paper: 255.199} # Table I, G_SE^F (eq 17)
@@ -76,14 +76,14 @@ parameters:
 
   # --- Forelimb swing, eqs 22-27 ---
   G_SF_Y: {value: 0.4396202622855487, range: [0, 1], paper: 0.009}         # Table I "G_SF^Y, G_SE^Y" (eq 22)
-  G_SE_Y: {value: 0}                                          # G_SE^Y (eq 23): same row, tied to G_SF_Y
+  G_SE_Y: {value: 0, range: [0, 1]}                                          # G_SE^Y (eq 23): same row, tied to G_SF_Y
   G_EF_Y: {value: 0.14093394336470977, range: [0, 1], paper: 0.017}         # Table I 1st "G_EF^Y, G_EE^Y" (eq 25)
-  G_EE_Y: {value: 0}                                          # G_EE^Y (eq 24): same row, tied to G_EF_Y
+  G_EE_Y: {value: 0, range: [0, 1]}                                          # G_EE^Y (eq 24): same row, tied to G_EF_Y
   G_EF_L: {value: 240.76279499802513, range: [0, 800], paper: 543.8}     # Table I "G_EF^L, G_EE^L" (eq 25)
-  G_EE_L: {value: 0}                                          # G_EE^L (eq 24): same row, tied to G_EF_L
+  G_EE_L: {value: 0, range: [0, 800]}                                          # G_EE^L (eq 24): same row, tied to G_EF_L
   l_off_EF: {value: 0.0}                                          # not in Table I (eqs 24-25): 0 = stretch counted from l_opt
   G_WF_Y: {value: 0.009400627806711359, range: [0, 1], paper: 0.095}         # Table I 2nd "G_EF^Y, G_EE^Y" read as G_WF^Y (eq 27)
-  G_WE_Y: {value: 0}                                          # G_WE^Y (eq 26): same row, tied to G_WF_Y
+  G_WE_Y: {value: 0, range: [0, 1]}                                          # G_WE^Y (eq 26): same row, tied to G_WF_Y
 
   # --- Baseline stimulations S_0 (not in Table I): a small tonic tone, 5x the floor of 0.01 ---
   S0_IP: {value: 0.05662027841446298, range: [0.01, 0.5]}    # our baseline; the reflex terms carry the phase-specific activity

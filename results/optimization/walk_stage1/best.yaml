@@ -33,7 +33,7 @@ parameters:
   G_BFP_FS: {value: 0.01801425098033839, range: [0, 1], paper: 0.379}
   G_SF_F: {value: 4.917584827784047, range: [3, 7], paper: 6.952}
   G_SF_L: {value: 112.42419288769719, range: [50, 150], paper: 50.2}
-  G_SE_L: {value: 50.2}
+  G_SE_L: {value: 50.2, range: [50, 150]}
   l_off_SF: {value: 0.0002615405399657884, range: [-1e-04, 3e-04], paper: 7.3e-05}
   G_SF_FA: {value: 2.937454370716175, range: [0, 5], paper: 2.02}
   G_SE_F: {value: 122.98314998759344, range: [100, 300], paper: 255.199}

@@ -33,7 +33,7 @@ parameters:
   G_BFP_FS: {value: 0.035578579486340786, range: [0, 1], paper: 0.379}
   G_SF_F: {value: 5.233338765776691, range: [3, 7], paper: 6.952}
   G_SF_L: {value: 112.44314526062347, range: [50, 150], paper: 50.2}
-  G_SE_L: {value: 50.2}
+  G_SE_L: {value: 50.2, range: [50, 150]}
   l_off_SF: {value: 0.0002732453911716514, range: [-1e-04, 3e-04], paper: 7.3e-05}
   G_SF_FA: {value: 2.9581571828463757, range: [0, 5], paper: 2.02}
   G_SE_F: {value: 119.07555253406368, range: [100, 300], paper: 255.199}
