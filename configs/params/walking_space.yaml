@@ -4,7 +4,9 @@
 # period); the gains that had no range (G_IP_F, G_IP_L, G_VA_F, G_IP_LS, G_EE_Y, G_EE_L, G_WE_Y,
 # G_SE_Y) are free. Used by configs/optimize/walk_*.yaml as `parameters` (the ranges) with
 # `start_from` for the start values. Options: the stance stretch from the standing fibre length
-# and the CPG swing gated on unloading (docs/model.md, "Structural options of issue 17").
+# and the CPG swing gated on unloading (docs/model.md, "Structural options of issue 17"); from
+# stage 3 on, eq 25 read as excitatory, G_SE_L free, and C_EE, lambda_EF/WF/WE widened where
+# stage 2's answer sat on its bound (stages 1 and 2 were made with this file at commit 692af17).
 #
 # Format: under `parameters`, one entry per field of felis::reflex::ControllerParams:
 #   name: {value: V, range: [LO, HI], paper: P}
@@ -44,12 +46,12 @@ parameters:
   # --- Forelimb stance, eqs 16-21 ---
   G_SF_F: {value: 6.2499301674068075, range: [3.0, 7.0], paper: 6.952}         # Table I, G_SF^F (eq 16; also eq 18 as printed)
   G_SF_L: {value: 95.37111142088244, range: [50.0, 150.0], paper: 50.2}        # Table I, G_SF^L (eqs 16, 22)
-  G_SE_L: {value: 50.2}                                           # G_SE^L (eqs 17, 23): same row, tied to G_SF_L
+  G_SE_L: {value: 50.2, range: [50.0, 150.0]}                     # G_SE^L (eqs 17, 23): the G_SF_L row's range (independent)
   l_off_SF: {value: 0.0003, range: [-0.0001, 0.0003], paper: 0.000073}  # Table I, l_off,SF (eqs 16, 17, 22, 23)
   G_SF_FA: {value: 3.250977636414053, range: [0, 5], paper: 2.02}          # Table I "G_SE^{F,A}" = G_SF^{F,A} of eq 16
   G_SE_F: {value: 142.3294305852482, range: [100.0, 300.0], paper: 255.199} # Table I, G_SE^F (eq 17)
   G_EE_F: {value: 2.5877587853934263, range: [0.0, 7.0]}                                          # not in Table I: EE force gain of eq 18 with ee_symbols: own (= G_SF_F)
-  C_EE: {value: 0.7547993113672851, range: [0.0, 0.8], paper: 0.73}             # Table I, C_EE (eq 18)
+  C_EE: {value: 0.7547993113672851, range: [0.0, 1.0], paper: 0.73}             # Table I, C_EE (eq 18)
   G_WF_F: {value: 0.8217741032101128, range: [0.0, 1.0]}                                            # not in Table I: G_WF^F of eq 20 (WE on F^A); our choice, fixed
   C_WF: {value: 0.39651313860008, range: [0.2, 0.4], paper: 0.2058}         # Table I, C_WF (eq 21)
 
@@ -101,10 +103,10 @@ parameters:
   lambda_BFP: {value: -0.030279045213917333, range: [-0.2, 0.05]}
   lambda_SF: {value: -0.020000000000000004, range: [-0.2, 0.02]}
   lambda_SE: {value: 0.07058804409770732, range: [-0.05, 0.2]}
-  lambda_EF: {value: -0.12, range: [-0.2, 0]}
+  lambda_EF: {value: -0.12, range: [-0.3, 0]}
   lambda_EE: {value: 0.10183620134821952, range: [0, 0.2]}
-  lambda_WF: {value: 0.04338092038608149, range: [-0.1200, 0.1200]}
-  lambda_WE: {value: -0.06469638078881261, range: [-0.1200, 0.1200]}
+  lambda_WF: {value: 0.04338092038608149, range: [-0.2, 0.2]}
+  lambda_WE: {value: -0.06469638078881261, range: [-0.2, 0.2]}
   lambda_stance_IP: {value: -0.02862968108531635, range: [-0.15, 0.15]}
   lambda_stance_BFA: {value: -0.04, range: [-0.2, 0.1]}
   lambda_stance_BFP: {value: 0.02955736348376469, range: [-0.15, 0.15]}
@@ -141,3 +143,4 @@ options:
   swing_end: burst
   stretch_reference: standing            # eqs 8, 9, 16, 17 measured from the standing fibre length (issue 17)
   swing_onset_gate: unload               # a CPG swing starts only once the foot has unloaded (issue 17)
+  ef_swing_drive: excitatory             # eq 25's Y term excites EF, so the elbow flexor lifts the paw (stage 3)
