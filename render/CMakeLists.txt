@@ -3,7 +3,6 @@
 
 felis_library(felis_render
   SOURCES
-    atomic_file.cpp
     bitmap_font.cpp
     camera.cpp
     csv_header.cpp
@@ -16,7 +15,7 @@ felis_library(felis_render
     snapshot_strip.cpp
     subprocess.cpp
     video_writer.cpp
-  DEPS PkgConfig::OSMESA PNG::PNG)
+  DEPS felis_common PkgConfig::OSMESA PNG::PNG)
 
 felis_test(felis_render_scene_test SOURCES scene_renderer_test.cpp camera_test.cpp
   DEPS felis_render)

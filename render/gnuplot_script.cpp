@@ -5,7 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "render/atomic_file.hpp"
+#include "engine/common/atomic_file.hpp"
 #include "render/subprocess.hpp"
 
 namespace felis::render {
@@ -64,26 +64,19 @@ PlotFiles write_and_run_gnuplot(const std::string& png_path, const std::string& 
   text += body;
   text += "unset multiplot\nunset output\n";
 
-  const std::string temporary_script = temporary_sibling_path(script.string());
-  {
-    std::ofstream out(temporary_script);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write gnuplot script " + temporary_script);
-  }
-  commit_file(temporary_script, script.string());
+  write_file_atomically(script, text);
 
-  const fs::path temporary_png = temporary_sibling_path(png.string());
-  const ProcessResult result =
-      run_process({style.gnuplot, "-e", "out=" + gnuplot_quote(temporary_png.filename().string()),
-                   script.filename().string()},
-                  directory.string());
-  if (result.exit_status != 0 || !fs::exists(temporary_png) ||
-      fs::file_size(temporary_png, error) == 0) {
-    fs::remove(temporary_png, error);
+  PendingFile pending_png(png);
+  const ProcessResult result = run_process(
+      {style.gnuplot, "-e", "out=" + gnuplot_quote(pending_png.temporary().filename().string()),
+       script.filename().string()},
+      directory.string());
+  if (result.exit_status != 0 || !fs::exists(pending_png.temporary()) ||
+      fs::file_size(pending_png.temporary(), error) == 0) {
     throw std::runtime_error("gnuplot failed on " + script.string() + " (exit " +
                              std::to_string(result.exit_status) + "): " + result.error_output);
   }
-  commit_file(temporary_png.string(), png.string());
+  pending_png.commit();
   return {png.string(), script.string()};
 }
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "render/atomic_file.hpp"
+#include "engine/common/atomic_file.hpp"
 
 namespace felis::render {
 
@@ -70,18 +70,16 @@ void write_png(const Image& image, const std::string& path, const PngOptions& op
   if (image.empty() || image.rgba.size() != image.offset(0, image.height)) {
     throw std::runtime_error("write_png " + path + ": image is empty or its size is inconsistent");
   }
-  const std::string temporary = temporary_sibling_path(path);
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
+  PendingFile pending(path);
+  std::FILE* file = std::fopen(pending.temporary().c_str(), "wb");
   if (file == nullptr) {
-    throw std::runtime_error("write_png: cannot open " + temporary + ": " + std::strerror(errno));
+    throw std::runtime_error("write_png: cannot open " + pending.temporary().string() + ": " +
+                             std::strerror(errno));
   }
   std::string error = write_png_file(image, file, options);
   if (std::fclose(file) != 0 && error.empty()) error = std::strerror(errno);
-  if (!error.empty()) {
-    std::remove(temporary.c_str());
-    throw std::runtime_error("write_png " + path + ": " + error);
-  }
-  commit_file(temporary, path);
+  if (!error.empty()) throw std::runtime_error("write_png " + path + ": " + error);
+  pending.commit();
 }
 
 }  // namespace felis::render

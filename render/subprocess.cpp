@@ -14,6 +14,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/common/temporary_files.hpp"
+
 extern char** environ;
 
 namespace felis::render {
@@ -112,6 +114,7 @@ PipedProcess::PipedProcess(const std::vector<std::string>& argv) {
     throw std::runtime_error("PipedProcess: pipe failed: " + std::string(std::strerror(errno)));
   }
   log_path_ = make_log_file();
+  log_slot_ = temporary_files::track(log_path_.c_str());
   SpawnActions spawn;
   posix_spawn_file_actions_adddup2(&spawn.actions, fds[0], 0);
   posix_spawn_file_actions_addopen(&spawn.actions, 1, log_path_.c_str(), O_WRONLY | O_APPEND, 0);
@@ -124,9 +127,11 @@ PipedProcess::PipedProcess(const std::vector<std::string>& argv) {
   if (error != 0) {
     ::close(fds[1]);
     std::remove(log_path_.c_str());
+    temporary_files::untrack(log_slot_);
     throw_spawn_error(argv[0], error);
   }
   pid_ = pid;
+  temporary_files::set_writer(log_slot_, pid_);
   write_fd_ = fds[1];
 }
 
@@ -137,6 +142,7 @@ PipedProcess::~PipedProcess() {
     wait_for(pid_);
   }
   if (!log_path_.empty()) std::remove(log_path_.c_str());
+  temporary_files::untrack(log_slot_);
 }
 
 bool PipedProcess::write_all(const void* data, std::size_t size) {
@@ -184,6 +190,8 @@ ProcessResult PipedProcess::close_and_wait() {
   if (!log_path_.empty()) {
     result.error_output = read_and_remove(log_path_);
     log_path_.clear();
+    temporary_files::untrack(log_slot_);
+    log_slot_ = -1;
   }
   return result;
 }

@@ -33,11 +33,14 @@ class PipedProcess {
   bool write_all(const void* data, std::size_t size);
   // Closes the pipe, waits for the child and returns its status and log.
   ProcessResult close_and_wait();
+  // The child's process id (-1 once it has been waited for).
+  int pid() const { return pid_; }
 
  private:
   int pid_ = -1;
   int write_fd_ = -1;
   std::string log_path_;
+  int log_slot_ = -1;  // temporary_files slot of the log (removed on SIGTERM/SIGINT)
 };
 
 }  // namespace felis::render

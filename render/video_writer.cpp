@@ -5,21 +5,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "render/atomic_file.hpp"
+#include "engine/common/atomic_file.hpp"
+#include "engine/common/number_text.hpp"
 #include "render/subprocess.hpp"
 
 namespace felis::render {
-
-namespace {
-
-std::string number_text(double value) {
-  std::ostringstream text;
-  text.precision(10);
-  text << value;
-  return text.str();
-}
-
-}  // namespace
 
 VideoWriter::VideoWriter(std::string path, int width, int height, VideoOptions options)
     : path_(std::move(path)), width_(width), height_(height), options_(std::move(options)) {
@@ -29,7 +19,7 @@ VideoWriter::VideoWriter(std::string path, int width, int height, VideoOptions o
   if (!(options_.fps > 0.0)) {
     throw std::invalid_argument("VideoWriter " + path_ + ": fps must be positive");
   }
-  temporary_path_ = temporary_sibling_path(path_);
+  output_ = std::make_unique<PendingFile>(path_);
   const std::vector<std::string> command = {
       options_.ffmpeg,
       "-hide_banner",
@@ -57,9 +47,10 @@ VideoWriter::VideoWriter(std::string path, int width, int height, VideoOptions o
       std::to_string(options_.crf),
       "-pix_fmt",
       "yuv420p",
-      temporary_path_};
+      output_->temporary().string()};
   try {
     ffmpeg_ = std::make_unique<PipedProcess>(command);
+    output_->set_writer(ffmpeg_->pid());
   } catch (const std::exception& e) {
     throw std::runtime_error("VideoWriter " + path_ + ": " + e.what());
   }
@@ -71,7 +62,7 @@ VideoWriter::~VideoWriter() {
 
 void VideoWriter::abort_output() {
   ffmpeg_.reset();  // kills ffmpeg if it is still running
-  std::remove(temporary_path_.c_str());
+  output_.reset();  // removes the temporary file
 }
 
 void VideoWriter::add_frame(const Image& frame) {
@@ -104,7 +95,8 @@ void VideoWriter::finish() {
                              std::to_string(frames_written_) + " frames): " + result.error_output);
   }
   ffmpeg_.reset();
-  commit_file(temporary_path_, path_);
+  output_->commit();
+  output_.reset();
 }
 
 }  // namespace felis::render

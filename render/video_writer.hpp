@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "engine/common/atomic_file.hpp"
 #include "render/image.hpp"
 
 namespace felis::render {
@@ -43,7 +44,7 @@ class VideoWriter {
   void abort_output();
 
   std::string path_;
-  std::string temporary_path_;
+  std::unique_ptr<PendingFile> output_;  // ffmpeg's temporary output, renamed by finish()
   int width_;
   int height_;
   VideoOptions options_;

@@ -29,6 +29,13 @@ felis_test(scenarios_figures_test SOURCES run_outputs_test.cpp figures_command_t
 felis_test(optimize_command_test SOURCES optimize_loader_test.cpp optimize_command_test.cpp
            DEPS felis_optimize_command)
 
+# Issue 15: a `felis run` killed with SIGTERM or SIGINT leaves no temporary file.
+add_test(NAME run_killed_leaves_no_temporary
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_killed_test.sh $<TARGET_FILE:felis>
+                 ${CMAKE_CURRENT_BINARY_DIR}/run_killed
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(run_killed_leaves_no_temporary PROPERTIES TIMEOUT 120)
+
 # Issue 14's done-when on the committed gait search: threads 1 = threads 2 = kill -9 + --resume.
 add_test(NAME optimize_gait_threads_and_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/optimize_gait_resume_test.sh $<TARGET_FILE:felis>

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "engine/common/temporary_files.hpp"
 #include "engine/optimize/mpi_world.hpp"
 #include "scenarios/bench_command.hpp"
 #include "scenarios/config/config_error.hpp"
@@ -91,6 +92,8 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? kOk : kBadInput;
   }
+  // A run killed with SIGTERM or SIGINT leaves no temporary file (video, PNG, CSV, ...).
+  temporary_files::remove_on_termination_signals();
 
   try {
     if (*run && scenarios::is_muscle_bench(scenario_file)) {

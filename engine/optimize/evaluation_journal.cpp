@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/common/atomic_file.hpp"
+
 namespace felis::optimize {
 
 namespace {
@@ -72,13 +74,7 @@ EvaluationJournal::EvaluationJournal(std::filesystem::path file, std::size_t dim
     }
   }
   // Rewrite without the torn tail (atomically), then append from there.
-  const std::filesystem::path temporary = file_.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << kept;
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-  }
-  std::filesystem::rename(temporary, file_);
+  write_file_atomically(file_, kept);
   open_for_append("ab");
 }
 

@@ -23,7 +23,7 @@ void remove_torn_temporaries(const std::filesystem::path& out_dir, const RunFile
   for (const std::filesystem::path& folder : {out_dir, files.generations}) {
     if (!std::filesystem::is_directory(folder)) continue;
     for (const auto& entry : std::filesystem::directory_iterator(folder)) {
-      if (entry.is_regular_file() && entry.path().extension() == ".tmp")
+      if (entry.is_regular_file() && is_temporary_sibling(entry.path()))
         std::filesystem::remove(entry.path());
     }
   }

@@ -11,6 +11,8 @@
 #include <mutex>
 #include <vector>
 
+#include "engine/common/temporary_files.hpp"
+
 namespace felis::optimize::tear_down {
 
 namespace {
@@ -90,14 +92,7 @@ extern "C" void on_worker_tear_down_signal(int signal_number) {
 }
 
 void set_handlers(void (*handler)(int)) {
-  struct sigaction action;
-  std::memset(&action, 0, sizeof action);
-  action.sa_handler = handler;
-  sigemptyset(&action.sa_mask);
-  sigaddset(&action.sa_mask, SIGTERM);
-  sigaddset(&action.sa_mask, SIGINT);
-  sigaction(SIGTERM, &action, &g_previous_term);
-  sigaction(SIGINT, &action, &g_previous_int);
+  set_termination_handler(handler, &g_previous_term, &g_previous_int);
 }
 
 void reset_flags() {
