@@ -11,14 +11,15 @@ felis_library(felis_render
     png_reader.cpp
     png_writer.cpp
     primitive_mesh.cpp
+    scene_maths.cpp
     scene_renderer.cpp
     snapshot_strip.cpp
     subprocess.cpp
     video_writer.cpp
-  DEPS felis_common PkgConfig::OSMESA PNG::PNG)
+  DEPS felis_common Eigen3::Eigen PkgConfig::OSMESA PNG::PNG)
 
-felis_test(felis_render_scene_test SOURCES scene_renderer_test.cpp camera_test.cpp
-  DEPS felis_render)
+felis_test(felis_render_scene_test
+  SOURCES scene_renderer_test.cpp scene_maths_test.cpp camera_test.cpp DEPS felis_render)
 felis_test(felis_render_image_io_test SOURCES png_writer_test.cpp snapshot_strip_test.cpp
   DEPS felis_render)
 felis_test(felis_render_video_test SOURCES video_writer_test.cpp DEPS felis_render)

@@ -16,6 +16,7 @@
 namespace {
 
 using felis::body::BodyState;
+using felis::body::PartId;
 using felis::body::ShapeKind;
 using felis::body::ShapePose;
 
@@ -50,7 +51,7 @@ BodyState cat_at(double t) {
       // Local z along the segment: rotate about y by (pi - pitch)... tilt = atan2(dx, dz).
       const double tilt = std::atan2(dx, dz);
       segment.orientation = {0.0, std::sin(0.5 * tilt), 0.0, std::cos(0.5 * tilt)};
-      segment.part = 1 + 3 * leg + k;
+      segment.part = PartId::segment(leg, k);
       state.shapes.push_back(segment);
       px += dx;
       pz += dz;
@@ -59,7 +60,7 @@ BodyState cat_at(double t) {
     foot.kind = ShapeKind::sphere;
     foot.size = {0.008, 0, 0};
     foot.position = {px, side_y[leg], std::max(0.008, pz)};
-    foot.part = 13 + leg;
+    foot.part = PartId::foot(leg);
     state.shapes.push_back(foot);
   }
   return state;

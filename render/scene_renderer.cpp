@@ -13,7 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "engine/common/legs.hpp"
 #include "render/primitive_mesh.hpp"
+#include "render/scene_maths.hpp"
 
 namespace felis::render {
 
@@ -21,86 +23,25 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-using Matrix4 = std::array<GLdouble, 16>;  // column-major, as OpenGL expects
-
-Vec3 subtract(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec3 normalised(const Vec3& a) {
-  const double length = std::sqrt(dot(a, a));
-  if (length <= 0.0) return {0.0, 0.0, 1.0};
-  return {a[0] / length, a[1] / length, a[2] / length};
+double dot(const Vec3& a, const Vec3& b) { return to_eigen(a).dot(to_eigen(b)); }
+Vec3 unit_vector(const Vec3& v) {
+  const Eigen::Vector3d unit = unit_or_up(v);
+  return {unit.x(), unit.y(), unit.z()};
 }
 
-// The view matrix of gluLookAt: rows are the camera's right, up and backward axes.
-Matrix4 look_at_matrix(const CameraPose& pose) {
-  const Vec3 forward = normalised(subtract(pose.target, pose.eye));
-  const Vec3 right = normalised(cross(forward, pose.up));
-  const Vec3 up = cross(right, forward);
-  Matrix4 m{};
-  for (int i = 0; i < 3; ++i) {
-    m[i * 4 + 0] = right[i];
-    m[i * 4 + 1] = up[i];
-    m[i * 4 + 2] = -forward[i];
+Colour part_colour(const SceneStyle& style, body::PartId part) {
+  Colour colour = style.torso;
+  switch (part.kind()) {
+    case body::PartId::Kind::torso:
+      break;
+    case body::PartId::Kind::segment:
+      colour = is_forelimb(part.leg()) ? style.forelimb : style.hindlimb;
+      break;
+    case body::PartId::Kind::foot:
+      colour = style.foot;
+      break;
   }
-  m[12] = -dot(right, pose.eye);
-  m[13] = -dot(up, pose.eye);
-  m[14] = dot(forward, pose.eye);
-  m[15] = 1.0;
-  return m;
-}
-
-// Rigid transform of a shape: rotation from the unit quaternion (x, y, z, w), then translation.
-Matrix4 pose_matrix(const std::array<double, 4>& q, const std::array<double, 3>& position) {
-  const double x = q[0], y = q[1], z = q[2], w = q[3];
-  const double n = std::sqrt(x * x + y * y + z * z + w * w);
-  const double s = n > 0.0 ? 2.0 / (n * n) : 0.0;
-  Matrix4 m{};
-  m[0] = 1.0 - s * (y * y + z * z);
-  m[1] = s * (x * y + w * z);
-  m[2] = s * (x * z - w * y);
-  m[4] = s * (x * y - w * z);
-  m[5] = 1.0 - s * (x * x + z * z);
-  m[6] = s * (y * z + w * x);
-  m[8] = s * (x * z + w * y);
-  m[9] = s * (y * z - w * x);
-  m[10] = 1.0 - s * (x * x + y * y);
-  m[12] = position[0];
-  m[13] = position[1];
-  m[14] = position[2];
-  m[15] = 1.0;
-  return m;
-}
-
-// Projects everything along the light direction onto the plane n . p = 0 (directional light).
-Matrix4 planar_shadow_matrix(const Vec3& plane_normal, const Vec3& towards_light) {
-  const std::array<double, 4> plane{plane_normal[0], plane_normal[1], plane_normal[2], 0.0};
-  const std::array<double, 4> light{towards_light[0], towards_light[1], towards_light[2], 0.0};
-  const double plane_dot_light = dot(plane_normal, towards_light);
-  Matrix4 m{};
-  for (int row = 0; row < 4; ++row) {
-    for (int col = 0; col < 4; ++col) {
-      m[col * 4 + row] = (row == col ? plane_dot_light : 0.0) - light[row] * plane[col];
-    }
-  }
-  return m;
-}
-
-Colour part_colour(const SceneStyle& style, int part) {
-  Colour colour = style.other;
-  int leg = -1;
-  if (part == 0) {
-    colour = style.torso;
-  } else if (part >= 1 && part <= 12) {
-    leg = (part - 1) / 3;
-    colour = leg < 2 ? style.forelimb : style.hindlimb;
-  } else if (part >= 13 && part <= 16) {
-    leg = part - 13;
-    colour = style.foot;
-  }
-  const bool right_leg = leg == 1 || leg == 3;  // legs LF RF LH RH
+  const bool right_leg = part.leg() == 1 || part.leg() == 3;  // legs LF RF LH RH
   if (right_leg) {
     for (float& c : colour) c *= style.right_side_shade;
   }
@@ -158,7 +99,7 @@ void draw_mesh(const GpuMesh& mesh) {
 void draw_shape(const body::ShapePose& shape, const GpuMesh& cube, const GpuMesh& cylinder,
                 const GpuMesh& sphere) {
   glPushMatrix();
-  const Matrix4 m = pose_matrix(shape.orientation, shape.position);
+  const Eigen::Matrix4d m = pose_matrix(shape.orientation, shape.position);
   glMultMatrixd(m.data());
   switch (shape.kind) {
     case body::ShapeKind::box:
@@ -318,6 +259,20 @@ SceneRenderer::SceneRenderer(CameraSpec camera, SceneStyle style)
 SceneRenderer::~SceneRenderer() = default;
 
 const Image& SceneRenderer::render(const body::BodyState& state) {
+  const CameraPose pose = camera_pose(camera_, state.torso_position);
+  const Vec3 light = unit_vector(style_.light_direction);
+  const Vec3 ground_normal = unit_vector(state.ground_normal);
+  begin_frame(pose);
+  if (style_.draw_ground) {
+    draw_ground(pose, ground_normal);
+    if (style_.shadows && dot(ground_normal, light) > 1e-3)
+      draw_shadows(state, ground_normal, light);
+  }
+  draw_body(state, light);
+  return read_back();
+}
+
+void SceneRenderer::begin_frame(const CameraPose& pose) {
   GlState& gl = *gl_;
   if (!OSMesaMakeCurrent(gl.context, gl.colour_buffer.data(), GL_UNSIGNED_BYTE, camera_.width,
                          camera_.height)) {
@@ -329,112 +284,121 @@ const Image& SceneRenderer::render(const body::BodyState& state) {
   glClearStencil(0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 
-  // Camera: perspective (Eq. of glFrustum) and view (gluLookAt).
-  const CameraPose pose = camera_pose(camera_, state.torso_position);
+  // Camera: perspective (glFrustum) and view (gluLookAt).
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
   const double top = camera_.near_clip * std::tan(0.5 * camera_.fov_deg * kPi / 180.0);
   const double right = top * camera_.width / camera_.height;
   glFrustum(-right, right, -top, top, camera_.near_clip, camera_.far_clip);
   glMatrixMode(GL_MODELVIEW);
-  const Matrix4 view = look_at_matrix(pose);
+  const Eigen::Matrix4d view = look_at_matrix(pose);
   glLoadMatrixd(view.data());
 
-  const Vec3 light = normalised(style_.light_direction);
-  const Vec3 ground_normal = normalised(state.ground_normal);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glDisable(GL_CULL_FACE);
+}
+
+// The plane through the origin with normal `n`, as a quad around the camera target, and grid
+// lines every grid_spacing (every grid_major_every-th darker). Marks its pixels 1 in the stencil
+// buffer, where the shadows may then fall.
+void SceneRenderer::draw_ground(const CameraPose& pose, const Vec3& ground_normal) {
+  GlState& gl = *gl_;
+  const Eigen::Vector3d n = to_eigen(ground_normal);
+  // In-plane axes (u, v): x projected onto the plane (y if x is along the normal).
+  Eigen::Vector3d u_axis = Eigen::Vector3d::UnitX() - n.x() * n;
+  if (u_axis.squaredNorm() < 1e-6) u_axis = Eigen::Vector3d::UnitY();
+  u_axis.normalize();
+  const Eigen::Vector3d v_axis = n.cross(u_axis);
+  const double spacing = style_.grid_spacing > 0.0 ? style_.grid_spacing : 0.1;
+  const int half_lines = static_cast<int>(std::ceil(style_.ground_half_extent / spacing));
+  const Eigen::Vector3d target = to_eigen(pose.target);
+  const long centre_u = std::lround(target.dot(u_axis) / spacing);
+  const long centre_v = std::lround(target.dot(v_axis) / spacing);
+  const auto plane_point = [&](double u, double v) -> Eigen::Vector3d {
+    return u * u_axis + v * v_axis;
+  };
+  const double u_min = (centre_u - half_lines) * spacing, u_max = (centre_u + half_lines) * spacing;
+  const double v_min = (centre_v - half_lines) * spacing, v_max = (centre_v + half_lines) * spacing;
+
   glEnableClientState(GL_VERTEX_ARRAY);
-
-  if (style_.draw_ground) {
-    // Ground: the plane through the origin with the state's normal, in-plane axes (u, v).
-    Vec3 u_axis = subtract(
-        Vec3{1, 0, 0}, {ground_normal[0] * ground_normal[0], ground_normal[0] * ground_normal[1],
-                        ground_normal[0] * ground_normal[2]});
-    if (dot(u_axis, u_axis) < 1e-6) u_axis = {0, 1, 0};
-    u_axis = normalised(u_axis);
-    const Vec3 v_axis = cross(ground_normal, u_axis);
-    const double spacing = style_.grid_spacing > 0.0 ? style_.grid_spacing : 0.1;
-    const int half_lines = static_cast<int>(std::ceil(style_.ground_half_extent / spacing));
-    const long centre_u = std::lround(dot(pose.target, u_axis) / spacing);
-    const long centre_v = std::lround(dot(pose.target, v_axis) / spacing);
-    auto plane_point = [&](double u, double v) {
-      return Vec3{u * u_axis[0] + v * v_axis[0], u * u_axis[1] + v * v_axis[1],
-                  u * u_axis[2] + v * v_axis[2]};
-    };
-    const double u_min = (centre_u - half_lines) * spacing,
-                 u_max = (centre_u + half_lines) * spacing;
-    const double v_min = (centre_v - half_lines) * spacing,
-                 v_max = (centre_v + half_lines) * spacing;
-
-    glDisable(GL_LIGHTING);
-    glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_ALWAYS, 1, 0xFF);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(1.0f, 1.0f);
-    glColor3f(style_.ground[0], style_.ground[1], style_.ground[2]);
-    glBegin(GL_QUADS);
-    for (const Vec3& p : {plane_point(u_min, v_min), plane_point(u_max, v_min),
-                          plane_point(u_max, v_max), plane_point(u_min, v_max)}) {
-      glVertex3d(p[0], p[1], p[2]);
-    }
-    glEnd();
-    glDisable(GL_POLYGON_OFFSET_FILL);
-
-    // Grid lines every `spacing`, every grid_major_every-th one darker.
-    gl.grid_minor_lines.clear();
-    gl.grid_major_lines.clear();
-    const int major_every = std::max(1, style_.grid_major_every);
-    auto add_line = [&](const Vec3& a, const Vec3& b, bool major) {
-      auto& lines = major ? gl.grid_major_lines : gl.grid_minor_lines;
-      for (const Vec3& p : {a, b}) {
-        for (double c : p) lines.push_back(static_cast<float>(c));
-      }
-    };
-    for (long i = -half_lines; i <= half_lines; ++i) {
-      const double u = (centre_u + i) * spacing;
-      const double v = (centre_v + i) * spacing;
-      add_line(plane_point(u, v_min), plane_point(u, v_max), (centre_u + i) % major_every == 0);
-      add_line(plane_point(u_min, v), plane_point(u_max, v), (centre_v + i) % major_every == 0);
-    }
-    glStencilMask(0x00);
-    glColor3f(style_.grid_minor[0], style_.grid_minor[1], style_.grid_minor[2]);
-    glLineWidth(1.0f);
-    glVertexPointer(3, GL_FLOAT, 0, gl.grid_minor_lines.data());
-    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(gl.grid_minor_lines.size() / 3));
-    glColor3f(style_.grid_major[0], style_.grid_major[1], style_.grid_major[2]);
-    glLineWidth(2.0f);
-    glVertexPointer(3, GL_FLOAT, 0, gl.grid_major_lines.data());
-    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(gl.grid_major_lines.size() / 3));
-    glLineWidth(1.0f);
-    glStencilMask(0xFF);
-
-    if (style_.shadows && dot(ground_normal, light) > 1e-3) {
-      // Planar shadows, each ground pixel darkened at most once (stencil 1 -> 0 on first hit).
-      glStencilFunc(GL_EQUAL, 1, 0xFF);
-      glStencilOp(GL_KEEP, GL_KEEP, GL_ZERO);
-      glDisable(GL_DEPTH_TEST);
-      glEnable(GL_BLEND);
-      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-      glColor4f(0.0f, 0.0f, 0.0f, style_.shadow_darkness);
-      glPushMatrix();
-      const Matrix4 shadow = planar_shadow_matrix(ground_normal, light);
-      glMultMatrixd(shadow.data());
-      glEnableClientState(GL_NORMAL_ARRAY);
-      for (const body::ShapePose& shape : state.shapes) {
-        draw_shape(shape, gl.cube, gl.shadow_cylinder, gl.shadow_sphere);
-      }
-      glDisableClientState(GL_NORMAL_ARRAY);
-      glPopMatrix();
-      glDisable(GL_BLEND);
-      glEnable(GL_DEPTH_TEST);
-    }
-    glDisable(GL_STENCIL_TEST);
+  glDisable(GL_LIGHTING);
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_ALWAYS, 1, 0xFF);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.0f, 1.0f);
+  glColor3f(style_.ground[0], style_.ground[1], style_.ground[2]);
+  glBegin(GL_QUADS);
+  for (const Eigen::Vector3d& p : {plane_point(u_min, v_min), plane_point(u_max, v_min),
+                                   plane_point(u_max, v_max), plane_point(u_min, v_max)}) {
+    glVertex3d(p.x(), p.y(), p.z());
   }
+  glEnd();
+  glDisable(GL_POLYGON_OFFSET_FILL);
 
-  // Body: Lambert + a little Phong specular from one directional light fixed in the world.
+  gl.grid_minor_lines.clear();
+  gl.grid_major_lines.clear();
+  const int major_every = std::max(1, style_.grid_major_every);
+  const auto add_line = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, bool major) {
+    auto& lines = major ? gl.grid_major_lines : gl.grid_minor_lines;
+    for (const Eigen::Vector3d& p : {a, b}) {
+      for (int i = 0; i < 3; ++i) lines.push_back(static_cast<float>(p[i]));
+    }
+  };
+  for (long i = -half_lines; i <= half_lines; ++i) {
+    const double u = (centre_u + i) * spacing;
+    const double v = (centre_v + i) * spacing;
+    add_line(plane_point(u, v_min), plane_point(u, v_max), (centre_u + i) % major_every == 0);
+    add_line(plane_point(u_min, v), plane_point(u_max, v), (centre_v + i) % major_every == 0);
+  }
+  glStencilMask(0x00);  // the lines are ground too: they keep the stencil the quad wrote
+  glColor3f(style_.grid_minor[0], style_.grid_minor[1], style_.grid_minor[2]);
+  glLineWidth(1.0f);
+  glVertexPointer(3, GL_FLOAT, 0, gl.grid_minor_lines.data());
+  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(gl.grid_minor_lines.size() / 3));
+  glColor3f(style_.grid_major[0], style_.grid_major[1], style_.grid_major[2]);
+  glLineWidth(2.0f);
+  glVertexPointer(3, GL_FLOAT, 0, gl.grid_major_lines.data());
+  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(gl.grid_major_lines.size() / 3));
+  glLineWidth(1.0f);
+  glStencilMask(0xFF);
+  glDisable(GL_STENCIL_TEST);
+  glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+// Planar shadows of every shape on the ground, each ground pixel darkened at most once
+// (stencil 1 -> 0 on the first hit).
+void SceneRenderer::draw_shadows(const body::BodyState& state, const Vec3& ground_normal,
+                                 const Vec3& light) {
+  GlState& gl = *gl_;
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_EQUAL, 1, 0xFF);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_ZERO);
+  glDisable(GL_DEPTH_TEST);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glColor4f(0.0f, 0.0f, 0.0f, style_.shadow_darkness);
+  glPushMatrix();
+  const Eigen::Matrix4d shadow = planar_shadow_matrix(to_eigen(ground_normal), to_eigen(light));
+  glMultMatrixd(shadow.data());
+  glEnableClientState(GL_NORMAL_ARRAY);
+  for (const body::ShapePose& shape : state.shapes) {
+    draw_shape(shape, gl.cube, gl.shadow_cylinder, gl.shadow_sphere);
+  }
+  glDisableClientState(GL_NORMAL_ARRAY);
+  glPopMatrix();
+  glDisable(GL_BLEND);
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_STENCIL_TEST);
+  glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+// The shapes, coloured by part: Lambert + a little Phong specular from one directional light
+// fixed in the world.
+void SceneRenderer::draw_body(const body::BodyState& state, const Vec3& light) {
+  GlState& gl = *gl_;
   glEnable(GL_LIGHTING);
   glEnable(GL_LIGHT0);
   glEnable(GL_NORMALIZE);
@@ -455,6 +419,7 @@ const Image& SceneRenderer::render(const body::BodyState& state) {
   glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 32.0f);
   glEnable(GL_COLOR_MATERIAL);
   glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
   for (const body::ShapePose& shape : state.shapes) {
     const Colour colour = part_colour(style_, shape.part);
@@ -464,7 +429,11 @@ const Image& SceneRenderer::render(const body::BodyState& state) {
   glDisableClientState(GL_NORMAL_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisable(GL_LIGHTING);
+}
 
+// Resolves the multisampled frame and copies it into image_ (top-down rows).
+const Image& SceneRenderer::read_back() {
+  GlState& gl = *gl_;
   if (gl.samples > 1) {
     // Resolve into OSMesa's buffer; FBO 0 must be bound again before glFinish (toolchain notes).
     glBindFramebuffer(GL_READ_FRAMEBUFFER, gl.msaa_framebuffer);

@@ -27,6 +27,13 @@ class SceneRenderer {
   const SceneStyle& style() const { return style_; }
 
  private:
+  // The steps of render(), in order. `ground_normal` and `light` are unit vectors.
+  void begin_frame(const CameraPose& pose);  // context current, cleared, camera matrices set
+  void draw_ground(const CameraPose& pose, const Vec3& ground_normal);
+  void draw_shadows(const body::BodyState& state, const Vec3& ground_normal, const Vec3& light);
+  void draw_body(const body::BodyState& state, const Vec3& light);
+  const Image& read_back();
+
   struct GlState;
   CameraSpec camera_;
   SceneStyle style_;

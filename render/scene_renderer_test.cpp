@@ -48,7 +48,8 @@ bool near_colour(const Rgba& a, const Rgba& b, int tolerance) {
   return true;
 }
 
-body::ShapePose box_at(std::array<double, 3> position, std::array<double, 3> size, int part) {
+body::ShapePose box_at(std::array<double, 3> position, std::array<double, 3> size,
+                       body::PartId part = body::PartId::torso()) {
   body::ShapePose shape;
   shape.kind = body::ShapeKind::box;
   shape.position = position;
@@ -72,7 +73,7 @@ TEST(SceneRenderer, BoxLandsWhereThePinholeProjectionSays) {
   SceneRenderer renderer(horizontal_side_camera(), shapes_only_style());
   body::BodyState state;
   const std::array<double, 3> centre{0.3, 0.0, 0.25}, size{0.2, 0.02, 0.1};
-  state.shapes.push_back(box_at(centre, size, 0));
+  state.shapes.push_back(box_at(centre, size));
   const Image& image = renderer.render(state);
   ASSERT_EQ(image.width, 640);
   ASSERT_EQ(image.height, 480);
@@ -156,12 +157,12 @@ TEST(SceneRenderer, FollowingCameraGivesTheSamePictureAfterAWholeMetre) {
   auto scene = [](double shift) {
     body::BodyState state;
     state.torso_position = {shift, 0.0, 0.24};
-    state.shapes.push_back(box_at({shift, 0.0, 0.24}, {0.34, 0.11, 0.09}, 0));
+    state.shapes.push_back(box_at({shift, 0.0, 0.24}, {0.34, 0.11, 0.09}));
     body::ShapePose foot;
     foot.kind = body::ShapeKind::sphere;
     foot.size = {0.008, 0, 0};
     foot.position = {shift + 0.15, 0.05, 0.008};
-    foot.part = 13;
+    foot.part = body::PartId::foot(0);
     state.shapes.push_back(foot);
     return state;
   };
@@ -183,7 +184,7 @@ TEST(SceneRenderer, CapsuleSpansItsLengthPlusBothCaps) {
   capsule.position = {0.0, 0.0, 0.2};
   // Rotate local z onto world x: 90 degrees about y, quaternion (0, sin 45, 0, cos 45).
   capsule.orientation = {0.0, std::sqrt(0.5), 0.0, std::sqrt(0.5)};
-  capsule.part = 7;  // a hindlimb segment
+  capsule.part = body::PartId::segment(2, 0);  // a hindlimb segment (LH hip)
   state.shapes.push_back(capsule);
   const Image& image = renderer.render(state);
   const Rgba sky = to_bytes(SceneStyle{}.sky);
@@ -212,7 +213,7 @@ TEST(SceneRenderer, SeveralRenderersCanLiveAndRenderInterleaved) {
   SceneRenderer a(horizontal_side_camera(), shapes_only_style());
   SceneRenderer b(small, shapes_only_style());
   body::BodyState state;
-  state.shapes.push_back(box_at({0.0, 0.0, 0.2}, {0.2, 0.02, 0.1}, 0));
+  state.shapes.push_back(box_at({0.0, 0.0, 0.2}, {0.2, 0.02, 0.1}));
   const Image first_a = a.render(state);
   const Image& image_b = b.render(state);
   EXPECT_EQ(image_b.width, 160);

@@ -13,7 +13,6 @@ struct SceneStyle {
   Colour forelimb{0.28f, 0.52f, 0.86f};    // parts 1..6 (LF, RF segments); default blue
   Colour hindlimb{0.30f, 0.68f, 0.34f};    // parts 7..12 (LH, RH segments); default green
   Colour foot{0.22f, 0.22f, 0.24f};        // parts 13..16 (foot pads); default near-black
-  Colour other{0.70f, 0.30f, 0.60f};       // any other part number; default magenta
   float right_side_shade = 0.72f;          // colour factor for right legs (RF, RH); default 0.72
   bool draw_ground = true;                 // ground plane with grid; default on
   Colour ground{0.86f, 0.84f, 0.79f};      // default light sand

@@ -118,7 +118,7 @@ struct CatBody::Impl {
     dynamics.getSolverInfo().m_numIterations = world.solver_iterations;
     build_ground();
     build_cat();
-    refresh_sensors(/*previous_velocity=*/{0, 0, 0}, /*first=*/true);
+    refresh_sensors();
   }
 
   ~Impl() {
@@ -262,15 +262,14 @@ struct CatBody::Impl {
   }
 
   void step() {
-    const Vec3 previous_velocity = sensors.torso_velocity;
     apply_torques();
     // One real step of dt (the default arguments would step at a fixed 60 Hz and interpolate).
     dynamics.stepSimulation(world.timestep, 0, world.timestep);
     sensors.time += world.timestep;
-    refresh_sensors(previous_velocity, false);
+    refresh_sensors();
   }
 
-  void refresh_sensors(const Vec3& previous_velocity, bool first) {
+  void refresh_sensors() {
     for (int j = 0; j < kNumJoints; ++j) {
       sensors.joint_angle[j] = multibody->getJointPos(j);
       sensors.joint_velocity[j] = multibody->getJointVel(j);
@@ -278,9 +277,6 @@ struct CatBody::Impl {
     const btTransform base = multibody->getBaseWorldTransform();
     sensors.torso_position = from_bt(base.getOrigin());
     sensors.torso_velocity = from_bt(multibody->getBaseVel());
-    for (int i = 0; i < 3; ++i)
-      sensors.torso_acceleration[i] =
-          first ? 0.0 : (sensors.torso_velocity[i] - previous_velocity[i]) / world.timestep;
     btScalar yaw, pitch, roll;
     base.getBasis().getEulerYPR(yaw, pitch, roll);
     sensors.torso_roll = roll;
@@ -328,7 +324,7 @@ struct CatBody::Impl {
     out.time = sensors.time;
     out.torso_position = sensors.torso_position;
     out.ground_normal = {-std::sin(world.slope), 0.0, std::cos(world.slope)};
-    auto pose = [](const btTransform& t, ShapeKind kind, const Vec3& size, int part) {
+    auto pose = [](const btTransform& t, ShapeKind kind, const Vec3& size, PartId part) {
       ShapePose s;
       s.kind = kind;
       s.size = size;
@@ -338,24 +334,26 @@ struct CatBody::Impl {
       s.part = part;
       return s;
     };
-    out.shapes.push_back(
-        pose(multibody->getBaseWorldTransform(), ShapeKind::box, model.torso.size, 0));
+    out.shapes.push_back(pose(multibody->getBaseWorldTransform(), ShapeKind::box, model.torso.size,
+                              PartId::torso()));
     for (int leg = 0; leg < kNumLegs; ++leg)
       for (int k = 0; k < kJointsPerLeg; ++k) {
         const int link = kJointsPerLeg * leg + k;
         const SegmentSpec& seg = model.legs[leg].segments[k];
         const btTransform& t = multibody->getLink(link).m_collider->getWorldTransform();
-        out.shapes.push_back(pose(t, ShapeKind::capsule, {seg.radius, seg.length, 0}, 1 + link));
+        out.shapes.push_back(
+            pose(t, ShapeKind::capsule, {seg.radius, seg.length, 0}, PartId::segment(leg, k)));
         if (k == kJointsPerLeg - 1) {
           const LegSpec& spec = model.legs[leg];
           btTransform pad = t;
           pad.setOrigin(t * btVector3(0, 0, -0.5 * seg.length));
           if (wide_pad(spec)) {
             pad.setRotation(t.getRotation() * pad_rotation(spec));
-            out.shapes.push_back(
-                pose(pad, ShapeKind::capsule, {spec.foot_radius, pad_length(spec), 0}, 13 + leg));
+            out.shapes.push_back(pose(pad, ShapeKind::capsule,
+                                      {spec.foot_radius, pad_length(spec), 0}, PartId::foot(leg)));
           } else {
-            out.shapes.push_back(pose(pad, ShapeKind::sphere, {spec.foot_radius, 0, 0}, 13 + leg));
+            out.shapes.push_back(
+                pose(pad, ShapeKind::sphere, {spec.foot_radius, 0, 0}, PartId::foot(leg)));
           }
         }
       }

@@ -78,7 +78,6 @@ TEST(CatBody, FreeBodyFallsHalfGTSquared) {
   EXPECT_NEAR(body.sensors().torso_position[2], z0 - 0.5 * world.gravity * t * t,
               world.gravity * t * dt);
   EXPECT_NEAR(body.sensors().torso_velocity[2], -world.gravity * t, 1e-9);
-  EXPECT_NEAR(body.sensors().torso_acceleration[2], -world.gravity, 1e-6);
   // Uniform gravity does not move the joints.
   for (int j = 0; j < kNumJoints; ++j)
     EXPECT_NEAR(body.sensors().joint_angle[j], test_cat().legs[j / 3].joints[j % 3].reference,
@@ -110,13 +109,15 @@ TEST(CatBody, JointAngleIsRelativePitchAndPositiveTorqueIncreasesIt) {
     CatBody body(model, world);
     auto relative_pitch = [&](int j) {
       const BodyState st = body.state();
-      auto shape = [&](int part) {
+      auto shape = [&](PartId part) {
         for (const ShapePose& s : st.shapes)
           if (s.part == part) return s;
         return ShapePose{};
       };
-      const int parent_part = j % 3 == 0 ? 0 : j;  // part of link j is 1 + j
-      return absolute_pitch(shape(1 + j)) - absolute_pitch(shape(parent_part));
+      // The parent of a leg's first segment is the torso, of the others the segment above.
+      const int leg = j / 3, k = j % 3;
+      const PartId parent = k == 0 ? PartId::torso() : PartId::segment(leg, k - 1);
+      return absolute_pitch(shape(PartId::segment(leg, k))) - absolute_pitch(shape(parent));
     };
     EXPECT_NEAR(relative_pitch(joint), body.sensors().joint_angle[joint], 1e-9);
     std::array<double, kNumJoints> torques{};
@@ -188,7 +189,7 @@ TEST(CatBody, SplayTiltsEachLegOutward) {
     const double side = leg == LF || leg == LH ? 1.0 : -1.0;
     const ShapePose* pad = nullptr;
     for (const ShapePose& s : st.shapes)
-      if (s.part == 13 + leg) pad = &s;
+      if (s.part == PartId::foot(leg)) pad = &s;
     ASSERT_NE(pad, nullptr);
     const Vec3& torso = body.sensors().torso_position;
     EXPECT_NEAR(pad->position[0] - torso[0], spec.attachment[0] + forward, 1e-9) << leg;
@@ -201,7 +202,7 @@ TEST(CatBody, SplayTiltsEachLegOutward) {
   // The foot capsule's end cap (0.009) touches the ground in the reference posture.
   double lowest = 1e9;
   for (const ShapePose& s : st.shapes)
-    if (s.part >= 13) lowest = std::min(lowest, s.position[2] - 0.009);
+    if (s.part.kind() == PartId::Kind::foot) lowest = std::min(lowest, s.position[2] - 0.009);
   EXPECT_NEAR(lowest, 0.0, 1e-9);
 }
 
@@ -238,7 +239,7 @@ TEST(CatBody, WidePadLiesAcrossTheLeg) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     auto part = [&](const BodyState& st) {
       for (const ShapePose& s : st.shapes)
-        if (s.part == 13 + leg) return s;
+        if (s.part == PartId::foot(leg)) return s;
       return ShapePose{};
     };
     const ShapePose pad = part(wide_state), sphere = part(narrow_state);

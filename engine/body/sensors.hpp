@@ -15,7 +15,6 @@ struct Sensors {
   bool non_foot_contact = false;  // any segment other than a foot (torso, thigh, ...) on the ground
   Vec3 torso_position{};          // m, torso centre of mass
   Vec3 torso_velocity{};          // m/s
-  Vec3 torso_acceleration{};      // m/s^2, finite difference of torso_velocity over the last step
   double torso_roll = 0.0;        // rad, about x
   double torso_pitch = 0.0;       // rad, about y (positive = nose down)
   double torso_yaw = 0.0;         // rad, about z
