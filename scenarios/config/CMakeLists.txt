@@ -9,7 +9,8 @@ felis_library(felis_config
     document.cpp
     map_reader.cpp
     overrides.cpp
-  DEPS yaml-cpp)
+    text_check.cpp
+  DEPS felis_common yaml-cpp)
 
 felis_test(felis_config_test
   SOURCES
@@ -19,4 +20,5 @@ felis_test(felis_config_test
     document_test.cpp
     map_reader_test.cpp
     overrides_test.cpp
+    text_check_test.cpp
   DEPS felis_config)

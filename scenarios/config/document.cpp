@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "scenarios/config/document_state.hpp"
+#include "scenarios/config/text_check.hpp"
 #include "scenarios/config/yaml_syntax_error.hpp"
 
 namespace felis::config {
@@ -62,6 +63,8 @@ Document Document::load(const std::filesystem::path& file) {
 }
 
 Document Document::parse(const std::string& text, const std::string& pretend_path) {
+  if (const auto not_text = find_non_text(text))
+    throw ConfigError(pretend_path, not_text->mark, not_text->message);
   auto state = std::make_shared<detail::DocumentState>();
   state->file = pretend_path;
   state->directory = std::filesystem::path(pretend_path).parent_path();

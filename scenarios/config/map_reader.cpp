@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "engine/common/number_text.hpp"
 #include "scenarios/config/closest_name.hpp"
 #include "scenarios/config/document_state.hpp"
 #include "scenarios/config/scalar_syntax.hpp"
@@ -12,12 +13,7 @@ namespace felis::config {
 namespace {
 
 /// Shortest text that reads back as the same double ("0.5", "1e-06", "2").
-std::string format_number(double value) {
-  std::ostringstream out;
-  out.precision(15);
-  out << value;
-  return out.str();
-}
+std::string format_number(double value) { return number_text(value); }
 
 struct Entry {
   YAML::Node key;
