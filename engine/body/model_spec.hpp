@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/common/legs.hpp"
+
 namespace felis::body {
 
 using Vec3 = std::array<double, 3>;
@@ -94,13 +96,15 @@ struct WorldSpec {
 };
 
 // Index helpers for the fixed layout: 4 legs x 3 joints, joint index = 3 * leg + k.
-constexpr int kNumLegs = 4;
-constexpr int kJointsPerLeg = 3;
+// The names: engine/common/legs.hpp.
+constexpr int kNumLegs = kLegCount;
+using felis::kJointsPerLeg;
 constexpr int kNumJoints = kNumLegs * kJointsPerLeg;
 enum Leg : int { LF = 0, RF = 1, LH = 2, RH = 3 };
-constexpr std::array<const char*, 4> kLegNames{"LF", "RF", "LH", "RH"};
-constexpr std::array<const char*, 3> kForelimbJointNames{"shoulder", "elbow", "wrist"};
-constexpr std::array<const char*, 3> kHindlimbJointNames{"hip", "knee", "ankle"};
+using felis::joint_name;
+using felis::kForelimbJointNames;
+using felis::kHindlimbJointNames;
+using felis::kLegNames;
 // Position of the distal end (foot pad centre) of a leg in the torso frame, torso level, for the
 // given three joint angles (forward kinematics of the planar chain).
 Vec3 distal_offset(const LegSpec& leg, const std::array<double, 3>& joint_angles);
@@ -109,9 +113,6 @@ Vec3 distal_offset(const LegSpec& leg, const std::array<double, 3>& joint_angles
 // foot capsule's end cap, whichever is wider), in the reference posture with the torso level.
 double standing_torso_height(const ModelSpec& model);
 
-inline bool is_forelimb(int leg) { return leg == LF || leg == RF; }
-inline const char* joint_name(int leg, int k) {
-  return is_forelimb(leg) ? kForelimbJointNames[k] : kHindlimbJointNames[k];
-}
+using felis::is_forelimb;
 
 }  // namespace felis::body

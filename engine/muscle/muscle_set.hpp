@@ -7,21 +7,22 @@
 #include <string>
 #include <vector>
 
+#include "engine/common/legs.hpp"
 #include "engine/muscle/geometry.hpp"
 #include "engine/muscle/mtu.hpp"
 
 namespace felis::muscle {
 
-constexpr int kNumLegs = 4;
+constexpr int kNumLegs = kLegCount;
 constexpr int kNumJoints = 12;
 constexpr int kNumMuscles = 20;
 constexpr int kMusclesPerForelimb = 6;
 constexpr int kMusclesPerHindlimb = 4;
-constexpr std::array<const char*, 4> kLegNames{"LF", "RF", "LH", "RH"};
+using felis::kLegNames;  // engine/common/legs.hpp
 constexpr std::array<const char*, 6> kForelimbMuscleNames{"SF", "SE", "EF", "EE", "WF", "WE"};
 constexpr std::array<const char*, 4> kHindlimbMuscleNames{"IP", "BFA", "BFP", "VA"};
 
-constexpr bool leg_is_forelimb(int leg) { return leg == 0 || leg == 1; }
+constexpr bool leg_is_forelimb(int leg) { return is_forelimb(leg); }
 constexpr int muscles_in_leg(int leg) {
   return leg_is_forelimb(leg) ? kMusclesPerForelimb : kMusclesPerHindlimb;
 }

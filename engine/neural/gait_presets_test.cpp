@@ -39,12 +39,12 @@ void expect_gait(GaitPattern gait, const RhythmNetworkSpec& spec, double dt, con
   for (int leg = 0; leg < kNumLegs; ++leg) {
     ASSERT_GE(lags[leg].count, 5) << gait_name(gait) << " " << label;
     EXPECT_LT(std::fabs(phase_difference(lags[leg].mean, target[leg])), 0.05)
-        << gait_name(gait) << " " << label << " " << kNeuralLegNames[leg] << " measured "
+        << gait_name(gait) << " " << label << " " << kLegNames[leg] << " measured "
         << lags[leg].mean << " target " << target[leg];
     // Every cycle after settling, not only on average.
     EXPECT_LT(std::fabs(phase_difference(lags[leg].mean, target[leg])) + lags[leg].max_deviation,
               0.05)
-        << gait_name(gait) << " " << label << " " << kNeuralLegNames[leg];
+        << gait_name(gait) << " " << label << " " << kLegNames[leg];
   }
 }
 

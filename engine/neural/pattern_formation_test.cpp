@@ -142,10 +142,10 @@ TEST(PatternFormation, DefaultNeuronsUnderWalkRhythmBurstOnlyInSwing) {
   for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_GE(bursts_seen[leg], 10);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     if (is_hindlimb(leg)) {
-      EXPECT_GT(worst_peak[leg][0], 0.9) << kNeuralLegNames[leg];
-      EXPECT_GT(worst_peak[leg][1], 0.9) << kNeuralLegNames[leg];
+      EXPECT_GT(worst_peak[leg][0], 0.9) << kLegNames[leg];
+      EXPECT_GT(worst_peak[leg][1], 0.9) << kLegNames[leg];
     } else {
-      EXPECT_GT(worst_peak[leg][1], 0.9) << kNeuralLegNames[leg];
+      EXPECT_GT(worst_peak[leg][1], 0.9) << kLegNames[leg];
     }
   }
   // Even without the gate, eq 1 stays small in stance for all but the narrow forelimb PF_1:

@@ -149,7 +149,7 @@ TEST(RhythmGenerator, DeterministicStartPlacesEachLegAtItsLag) {
     ASSERT_FALSE(up.empty());
     const double lag = spec.initial_phase_lag[leg];
     const double expected = (lag > 0.0 ? lag : 1.0) * period;
-    EXPECT_NEAR(up.front(), expected, 0.01 * period) << kNeuralLegNames[leg];
+    EXPECT_NEAR(up.front(), expected, 0.01 * period) << kLegNames[leg];
   }
 }
 

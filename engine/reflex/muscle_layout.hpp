@@ -12,11 +12,13 @@
 #include <array>
 #include <string>
 
+#include "engine/common/legs.hpp"
+
 namespace felis::reflex {
 
-constexpr int kNumLegs = 4;
+constexpr int kNumLegs = kLegCount;
 enum LegIndex : int { kLF = 0, kRF = 1, kLH = 2, kRH = 3 };
-constexpr std::array<const char*, 4> kLegNames{"LF", "RF", "LH", "RH"};
+using felis::kLegNames;  // engine/common/legs.hpp
 
 constexpr int kForelimbMuscles = 6;
 constexpr int kHindlimbMuscles = 4;
@@ -34,7 +36,7 @@ enum : int { IP = 0, BFA = 1, BFP = 2, VA = 3 };
 constexpr std::array<const char*, 6> kForelimbMuscleNames{"SF", "SE", "EF", "EE", "WF", "WE"};
 constexpr std::array<const char*, 4> kHindlimbMuscleNames{"IP", "BFA", "BFP", "VA"};
 
-constexpr bool is_forelimb(int leg) { return leg == kLF || leg == kRF; }
+using felis::is_forelimb;
 constexpr int muscles_in_leg(int leg) {
   return is_forelimb(leg) ? kForelimbMuscles : kHindlimbMuscles;
 }

@@ -1,5 +1,7 @@
 #include "engine/sim/reflex_cpg_controller.hpp"
 
+#include "engine/sim/timeseries_columns.hpp"
+
 namespace felis::sim {
 
 neural::PatternFormationParams pattern_params(const ReflexCpgSpec& spec) {
@@ -71,15 +73,7 @@ void ReflexCpgController::compute_stimulations(const body::Sensors& sensors, dou
 }
 
 std::vector<std::string> ReflexCpgController::controller_channel_names() const {
-  std::vector<std::string> names;
-  for (const char* leg : muscle::kLegNames) {
-    const std::string l = leg;
-    names.push_back(l + "_rg");
-    names.push_back(l + "_pf1");
-    names.push_back(l + "_pf2");
-    names.push_back(l + "_swing_law");
-  }
-  return names;
+  return columns::per_leg({"rg", "pf1", "pf2", "swing_law"});
 }
 
 void ReflexCpgController::controller_channel_values(std::vector<double>& out) const {

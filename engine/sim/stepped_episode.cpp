@@ -5,37 +5,13 @@
 #include <string>
 
 #include "engine/sim/gait_measures.hpp"
+#include "engine/sim/timeseries_columns.hpp"
 
 namespace felis::sim {
 namespace {
 
-std::vector<std::string> base_columns() {
-  std::vector<std::string> c{"t",        "torso_x",     "torso_y",    "torso_z",
-                             "torso_vx", "torso_vy",    "torso_vz",   "torso_ax",
-                             "torso_az", "torso_pitch", "torso_roll", "torso_yaw"};
-  for (int leg = 0; leg < body::kNumLegs; ++leg) {
-    const std::string l = body::kLegNames[leg];
-    c.push_back(l + "_grf");
-    c.push_back(l + "_stance");
-  }
-  for (int leg = 0; leg < body::kNumLegs; ++leg)
-    for (int k = 0; k < body::kJointsPerLeg; ++k) {
-      const std::string j = std::string(body::kLegNames[leg]) + "_" + body::joint_name(leg, k);
-      c.push_back(j + "_angle");
-      c.push_back(j + "_velocity");
-      c.push_back(j + "_torque");
-      c.push_back(j + "_passive_torque");
-    }
-  for (int leg = 0; leg < body::kNumLegs; ++leg) {
-    const std::string l = body::kLegNames[leg];
-    c.push_back(l + "_foot_x");
-    c.push_back(l + "_foot_z");
-  }
-  return c;
-}
-
 std::vector<std::string> all_columns(Controller& controller) {
-  std::vector<std::string> columns = base_columns();
+  std::vector<std::string> columns = columns::body_columns();
   const std::vector<std::string> extra = controller.channel_names();
   columns.insert(columns.end(), extra.begin(), extra.end());
   return columns;
@@ -205,7 +181,7 @@ EpisodeResult SteppedEpisode::result() const {
   const Recording& rec = result.recording;
   std::array<std::vector<double>, 4> stance_series;
   for (int leg = 0; leg < 4; ++leg)
-    stance_series[leg] = rec.series(std::string(body::kLegNames[leg]) + "_stance");
+    stance_series[leg] = rec.series(columns::leg_column(leg, "stance"));
   std::vector<double> time = rec.series("t");
   // Gait measures only over the time the cat was up.
   while (!time.empty() && time.back() > sum.t_stop) {
