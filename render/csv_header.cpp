@@ -1,36 +1,15 @@
 #include "render/csv_header.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <stdexcept>
+
+#include "engine/common/csv.hpp"
 
 namespace felis::render {
 
-namespace {
-
-std::string trimmed(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t\r\"");
-  if (first == std::string::npos) return {};
-  const auto last = text.find_last_not_of(" \t\r\"");
-  return text.substr(first, last - first + 1);
-}
-
-}  // namespace
-
-CsvHeader::CsvHeader(const std::string& path) : path_(path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read CSV file " + path);
-  std::string line;
-  if (!std::getline(in, line) || trimmed(line).empty()) {
-    throw std::runtime_error("CSV file " + path + " has no header row");
-  }
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    columns_.push_back(trimmed(line.substr(start, comma - start)));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
+CsvHeader::CsvHeader(const std::string& path, std::vector<std::string> columns)
+    : path_(path), columns_(std::move(columns)) {
+  if (columns_.empty()) columns_ = CsvTable::read_header(path);
 }
 
 bool CsvHeader::has(const std::string& column) const {

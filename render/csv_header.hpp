@@ -8,9 +8,10 @@ namespace felis::render {
 
 class CsvHeader {
  public:
-  // Reads the first line of `path` (comma-separated, surrounding spaces trimmed).
-  // Throws std::runtime_error if the file cannot be read or is empty.
-  explicit CsvHeader(const std::string& path);
+  // `columns` when given (the header in memory), else the first line of `path` (read by
+  // felis::CsvTable::read_header). Throws std::runtime_error if the file cannot be read or is
+  // empty.
+  explicit CsvHeader(const std::string& path, std::vector<std::string> columns = {});
 
   bool has(const std::string& column) const;
   // 1-based column number (gnuplot's convention); throws std::runtime_error naming the column,

@@ -7,6 +7,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/common/legs.hpp"
+#include "engine/common/number_text.hpp"
+#include "engine/sim/timeseries_columns.hpp"
 #include "render/csv_header.hpp"
 #include "render/gnuplot_script.hpp"
 
@@ -14,12 +17,7 @@ namespace felis::render {
 
 namespace {
 
-const std::array<std::string, 4> kLegs = {"LF", "RF", "LH", "RH"};
-const std::array<std::string, 3> kForeJoints = {"shoulder", "elbow", "wrist"};
-const std::array<std::string, 3> kHindJoints = {"hip", "knee", "ankle"};
 const std::array<std::string, 4> kLineColours = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
-
-bool is_forelimb(const std::string& leg) { return leg == "LF" || leg == "RF"; }
 
 // A column named in a `using` clause ("name" picks the column by its header).
 std::string column_name(const std::string& name) { return "\"" + name + "\""; }
@@ -78,13 +76,6 @@ double sample_interval(const std::string& csv_path, int t_column) {
   return step > 0.0 ? step : 0.005;
 }
 
-std::string number_text(double value) {
-  std::ostringstream text;
-  text.precision(12);
-  text << value;
-  return text.str();
-}
-
 }  // namespace
 
 PlotFiles plot_torque(const std::vector<PlotRun>& runs, const std::string& png_path,
@@ -93,23 +84,23 @@ PlotFiles plot_torque(const std::vector<PlotRun>& runs, const std::string& png_p
   const std::string title = "Muscle torque per joint (cf. paper Fig. 8)";
   std::string body = multiplot(4, runs.size(), title);
   for (const PlotRun& run : runs) {
-    const CsvHeader header(run.csv_path);
+    const CsvHeader header(run.csv_path, run.columns);
     header.require("t");
     const std::string file = csv_path_from(run.csv_path, png_path);
-    for (std::size_t leg_index = 0; leg_index < kLegs.size(); ++leg_index) {
-      const std::string& leg = kLegs[leg_index];
-      const auto& joints = is_forelimb(leg) ? kForeJoints : kHindJoints;
+    for (int leg_index = 0; leg_index < kLegCount; ++leg_index) {
+      const std::string leg = kLegNames[leg_index];
       std::vector<std::string> elements;
-      for (std::size_t j = 0; j < joints.size(); ++j) {
-        const std::string column = leg + "_" + joints[j] + "_torque";
+      for (int j = 0; j < kJointsPerLeg; ++j) {
+        const std::string joint = joint_name(leg_index, j);
+        const std::string column = sim::columns::joint_column(leg_index, j, "torque");
         header.require(column);
-        elements.push_back(series(
-            file, "t", column,
-            "with lines lc rgb '" + kLineColours[j] + "' title " + gnuplot_quote(joints[j])));
+        elements.push_back(
+            series(file, "t", column,
+                   "with lines lc rgb '" + kLineColours[j] + "' title " + gnuplot_quote(joint)));
       }
       body += "set title " + gnuplot_quote(run_label(run) + ": " + leg) + "\n";
       body += "set ylabel " + gnuplot_quote(leg + " torque (N m)") + "\n";
-      body += leg_index + 1 == kLegs.size() ? "set xlabel 'time (s)'\n" : "unset xlabel\n";
+      body += leg_index + 1 == kLegCount ? "set xlabel 'time (s)'\n" : "unset xlabel\n";
       body += join_plot(elements);
     }
   }
@@ -123,7 +114,7 @@ PlotFiles plot_torso(const std::vector<PlotRun>& runs, const std::string& png_pa
   const std::string title = "Torso acceleration and speed (cf. paper Fig. 7)";
   std::string body = multiplot(2, runs.size(), title);
   for (const PlotRun& run : runs) {
-    const CsvHeader header(run.csv_path);
+    const CsvHeader header(run.csv_path, run.columns);
     header.require("t");
     header.require("torso_ax");
     header.require("torso_vx");
@@ -151,24 +142,27 @@ PlotFiles plot_pf(const std::vector<PlotRun>& runs, const std::string& png_path,
   const std::string title = "Pattern-formation signals per leg (cf. paper Fig. 5)";
   std::string body = multiplot(2, runs.size(), title);
   for (const PlotRun& run : runs) {
-    const CsvHeader header(run.csv_path);
+    const CsvHeader header(run.csv_path, run.columns);
     header.require("t");
     const std::string file = csv_path_from(run.csv_path, png_path);
     for (int limb = 0; limb < 2; ++limb) {
       std::vector<std::string> elements;
       for (int side = 0; side < 2; ++side) {
-        const std::string& leg = kLegs[2 * limb + side];
+        const int leg_index = 2 * limb + side;
+        const std::string leg = kLegNames[leg_index];
         const std::string& colour_pf1 = kLineColours[2 * side];
         const std::string& colour_pf2 = kLineColours[2 * side + 1];
         for (const auto& [signal, colour] : {std::pair{std::string("pf1"), colour_pf1},
                                              std::pair{std::string("pf2"), colour_pf2}}) {
-          header.require(leg + "_" + signal);
+          const std::string column = sim::columns::leg_column(leg_index, signal);
+          header.require(column);
           elements.push_back(series(
-              file, "t", leg + "_" + signal,
+              file, "t", column,
               "with lines lc rgb '" + colour + "' title " + gnuplot_quote(leg + " " + signal)));
         }
-        if (header.has(leg + "_rg")) {
-          elements.push_back(series(file, "t", leg + "_rg",
+        const std::string rg = sim::columns::leg_column(leg_index, "rg");
+        if (header.has(rg)) {
+          elements.push_back(series(file, "t", rg,
                                     "with lines dt 2 lw 1 lc rgb '" + colour_pf1 + "' title " +
                                         gnuplot_quote(leg + " RG")));
         }
@@ -192,25 +186,25 @@ PlotFiles plot_gait(const std::vector<PlotRun>& runs, const std::string& png_pat
   const std::string title = "Footfall diagram (bars: stance)";
   std::string body = multiplot(1, runs.size(), title);
   body += "set ytics (";
-  for (std::size_t i = 0; i < kLegs.size(); ++i) {
-    body += (i ? ", " : "") + gnuplot_quote(kLegs[i]) + " " + std::to_string(4 - i);
+  for (int i = 0; i < kLegCount; ++i) {
+    body += (i ? ", " : "") + gnuplot_quote(kLegNames[i]) + " " + std::to_string(4 - i);
   }
   body += ")\nset yrange [0.4:4.6]\nset xlabel 'time (s)'\nunset ylabel\nunset key\n";
   body += "set grid noytics xtics\nset autoscale xfix\n";
   for (const PlotRun& run : runs) {
-    const CsvHeader header(run.csv_path);
+    const CsvHeader header(run.csv_path, run.columns);
     header.require("t");
     const std::string file = csv_path_from(run.csv_path, png_path);
     const double step = sample_interval(run.csv_path, header.require("t"));
     std::vector<std::string> elements;
-    for (std::size_t i = 0; i < kLegs.size(); ++i) {
-      const std::string column = kLegs[i] + "_stance";
+    for (int i = 0; i < kLegCount; ++i) {
+      const std::string column = sim::columns::leg_column(i, "stance");
       header.require(column);
       // One box per stance sample, sample_interval wide, so each stance phase is one bar.
       elements.push_back(gnuplot_quote(file) + " using (column(\"t\")):(column(\"" + column +
-                         "\") > 0.5 ? " + std::to_string(4 - i) + " : NaN):(" +
-                         number_text(0.52 * step) + "):(0.3) with boxxyerror fs solid 1.0 " +
-                         "noborder lc rgb '" + (is_forelimb(kLegs[i]) ? "#1f77b4" : "#2ca02c") +
+                         "\") > 0.5 ? " + std::to_string(4 - i) + " : NaN):(" + "0.52 * " +
+                         number_text(step) + "):(0.3) with boxxyerror fs solid 1.0 " +
+                         "noborder lc rgb '" + (is_forelimb(i) ? "#1f77b4" : "#2ca02c") +
                          "' notitle");
     }
     body += "set title " + gnuplot_quote(run_label(run)) + "\n";
@@ -231,7 +225,7 @@ PlotFiles plot_muscle_curves(const std::vector<PlotRun>& force_length,
   std::vector<std::string> length_elements;
   for (std::size_t i = 0; i < force_length.size(); ++i) {
     const PlotRun& run = force_length[i];
-    const CsvHeader header(run.csv_path);
+    const CsvHeader header(run.csv_path, run.columns);
     header.require("l_norm");
     header.require("f_norm");
     const std::string file = csv_path_from(run.csv_path, png_path);
@@ -253,7 +247,7 @@ PlotFiles plot_muscle_curves(const std::vector<PlotRun>& force_length,
   std::vector<std::string> velocity_elements;
   for (std::size_t i = 0; i < force_velocity.size(); ++i) {
     const PlotRun& run = force_velocity[i];
-    const CsvHeader header(run.csv_path);
+    const CsvHeader header(run.csv_path, run.columns);
     header.require("v_norm");
     header.require("f_norm");
     velocity_elements.push_back(series(csv_path_from(run.csv_path, png_path), "v_norm", "f_norm",
@@ -283,7 +277,7 @@ PlotFiles plot_pareto(const std::vector<PlotRun>& generations, const std::string
   const int count = static_cast<int>(generations.size());
   for (int i = 0; i < count; ++i) {
     const PlotRun& run = generations[i];
-    const CsvHeader header(run.csv_path);
+    const CsvHeader header(run.csv_path, run.columns);
     header.require("F1");
     header.require("F2");
     // Later generations darker: a blue ramp from light to dark.

@@ -14,6 +14,9 @@ namespace felis::render {
 struct PlotRun {
   std::string csv_path;
   std::string label;
+  // The CSV's header when the caller has it in memory (sim::Recording::columns()); empty: the
+  // plot reads it from the file.
+  std::vector<std::string> columns = {};
 };
 
 struct PlotStyle {

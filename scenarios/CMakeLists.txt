@@ -5,8 +5,8 @@ felis_library(felis_scenarios
   SOURCES model_loader.cpp scenario_loader.cpp controller_factory.cpp summary_writer.cpp
           runner.cpp bench_command.cpp bench_parts.cpp muscle_loader.cpp parameter_file.cpp
           muscle_bench_scenario.cpp
-          run_outputs.cpp pareto_record.cpp figures_metrics.cpp figures_command.cpp
-  DEPS felis_config felis_sim felis_render)
+          run_outputs.cpp pareto_record.cpp figures_metrics.cpp figures_command.cpp yaml_text.cpp
+  DEPS felis_config felis_sim felis_render felis_optimize)
 
 # `felis optimize` (engine/optimize underneath) and `felis validate`, which knows every file kind.
 felis_library(felis_optimize_command

@@ -5,7 +5,11 @@
 #include <optional>
 #include <stdexcept>
 
+#include "engine/common/atomic_file.hpp"
+#include "engine/common/legs.hpp"
+#include "engine/common/number_text.hpp"
 #include "engine/sim/recording.hpp"
+#include "engine/sim/timeseries_columns.hpp"
 #include "render/gnuplot_script.hpp"
 #include "render/plots.hpp"
 #include "render/png_reader.hpp"
@@ -13,14 +17,13 @@
 #include "scenarios/run_outputs.hpp"
 #include "scenarios/runner.hpp"
 #include "scenarios/scenario_loader.hpp"
+#include "scenarios/yaml_text.hpp"
 
 namespace felis::scenarios {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-const char* const kLegs[4] = {"LF", "RF", "LH", "RH"};
 
 // A missing input: the figure is skipped with --skip-missing, else it fails.
 struct MissingInput : std::runtime_error {
@@ -31,15 +34,10 @@ struct GaitRun {
   std::string name;
   fs::path scenario;
   sim::Summary summary;
-  fs::path data_csv;   // out/data/<name>.csv: the columns the figures use
-  fs::path snapshots;  // out/data/<name>_snapshots.png
+  fs::path data_csv;                 // out/data/<name>.csv: the columns the figures use
+  fs::path snapshots;                // out/data/<name>_snapshots.png
+  std::vector<std::string> columns;  // data_csv's header, from the recording in memory
 };
-
-std::string num(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
-}
 
 // The recorded columns the figures draw: torso (Fig. 7), joint torques (Fig. 8), stance, PF and
 // RG signals (Fig. 5). Absent ones are simply not written.
@@ -59,30 +57,17 @@ bool figure_column(const std::string& name) {
          rest.find('_') == rest.size() - std::string("_torque").size();
 }
 
-void write_figure_data(const sim::Recording& recording, const fs::path& csv) {
+// Writes the figure columns of `recording` to `csv`; returns their names (the file's header).
+std::vector<std::string> write_figure_data(const sim::Recording& recording, const fs::path& csv) {
   std::vector<int> picked;
-  std::string text;
+  std::vector<std::string> names;
   for (std::size_t c = 0; c < recording.columns().size(); ++c) {
     if (!figure_column(recording.columns()[c])) continue;
-    text += (picked.empty() ? "" : ",") + recording.columns()[c];
     picked.push_back(static_cast<int>(c));
+    names.push_back(recording.columns()[c]);
   }
-  text += "\n";
-  char buffer[32];
-  for (std::size_t row = 0; row < recording.rows(); ++row) {
-    for (std::size_t i = 0; i < picked.size(); ++i) {
-      std::snprintf(buffer, sizeof buffer, "%s%.6g", i ? "," : "", recording.at(row, picked[i]));
-      text += buffer;
-    }
-    text += "\n";
-  }
-  sim::write_file_atomically(csv, text);
-}
-
-void copy_atomically(const fs::path& from, const fs::path& to) {
-  const fs::path temporary = to.parent_path() / ("." + to.filename().string() + ".tmp");
-  fs::copy_file(from, temporary, fs::copy_options::overwrite_existing);
-  fs::rename(temporary, to);
+  recording.write_csv(csv, picked);
+  return names;
 }
 
 std::optional<GaitRun> run_gait(const fs::path& scenario, const FiguresOptions& options,
@@ -102,10 +87,14 @@ std::optional<GaitRun> run_gait(const fs::path& scenario, const FiguresOptions& 
     std::cerr << "felis figures: running " << spec.name << " (" << scenario.string() << ", "
               << spec.episode.duration << " s)\n";
   const sim::EpisodeResult result = run_scenario(spec, run);
-  GaitRun gait{spec.name, scenario, result.summary, data_dir / (spec.name + ".csv"),
-               data_dir / (spec.name + "_snapshots.png")};
-  write_figure_data(result.recording, gait.data_csv);
-  copy_atomically(run.out_dir / "snapshots.png", gait.snapshots);
+  GaitRun gait{spec.name,
+               scenario,
+               result.summary,
+               data_dir / (spec.name + ".csv"),
+               data_dir / (spec.name + "_snapshots.png"),
+               {}};
+  gait.columns = write_figure_data(result.recording, gait.data_csv);
+  copy_file_atomically(run.out_dir / "snapshots.png", gait.snapshots);
   return gait;
 }
 
@@ -114,20 +103,13 @@ std::vector<render::PlotRun> plot_runs(const std::vector<GaitRun>& gaits,
   if (gaits.empty()) throw MissingInput("no gait run succeeded");
   std::vector<render::PlotRun> runs;
   for (const GaitRun& gait : gaits) {
-    const std::string missing = first_missing_column(gait.data_csv, needed);
+    const std::string missing = first_missing_column(gait.columns, needed);
     if (!missing.empty())
       throw MissingInput("no column '" + missing + "' in the " + gait.name +
                          " recording (the controller does not record it)");
-    runs.push_back({gait.data_csv.string(), gait.name});
+    runs.push_back({gait.data_csv.string(), gait.name, gait.columns});
   }
   return runs;
-}
-
-std::vector<std::string> per_leg(std::initializer_list<const char*> suffixes) {
-  std::vector<std::string> columns;
-  for (const char* leg : kLegs)
-    for (const char* suffix : suffixes) columns.push_back(std::string(leg) + "_" + suffix);
-  return columns;
 }
 
 // Fig. 6: each gait's snapshot strip, one row per gait with its name above it.
@@ -171,60 +153,84 @@ std::string metrics_text(const std::vector<GaitRun>& gaits,
                          const std::optional<ParetoSummary>& pareto,
                          const std::vector<std::pair<std::string, std::string>>& figure_status,
                          const MetricTolerance& tolerance) {
-  std::string y;
-  y += "# felis figures: the numbers behind fig4-fig8 (regenerate: build/felis figures).\n";
-  y += "# `felis figures --check <this file>` fails when a number drifts beyond check_tolerance:\n";
-  y += "# |fresh - committed| <= absolute + relative * |committed|; other values must match.\n";
-  y += "check_tolerance:\n  relative: " + num(tolerance.relative) +
-       "\n  absolute: " + num(tolerance.absolute) + "\n";
-  y += "figures:\n";
-  for (const auto& [figure, status] : figure_status) y += "  " + figure + ": " + status + "\n";
-  y += "gaits:\n";
+  YAML::Emitter y;
+  const auto number = [&](const std::string& key, double value) {
+    y << YAML::Key << key << YAML::Value;
+    emit_number(y, value);
+  };
+  const auto text = [&](const std::string& key, const std::string& value) {
+    y << YAML::Key << key << YAML::Value;
+    emit_string(y, value);
+  };
+  y << YAML::Comment(
+           "felis figures: the numbers behind fig4-fig8 (regenerate: build/felis figures).")
+    << YAML::Newline
+    << YAML::Comment(
+           "`felis figures --check <this file>` fails when a number drifts beyond "
+           "check_tolerance:")
+    << YAML::Newline
+    << YAML::Comment(
+           "|fresh - committed| <= absolute + relative * |committed|; other values "
+           "must match.")
+    << YAML::Newline;
+  y << YAML::BeginMap;
+  y << YAML::Key << "check_tolerance" << YAML::Value << YAML::BeginMap;
+  number("relative", tolerance.relative);
+  number("absolute", tolerance.absolute);
+  y << YAML::EndMap;
+  y << YAML::Key << "figures" << YAML::Value << YAML::BeginMap;
+  for (const auto& [figure, status] : figure_status) text(figure, status);
+  y << YAML::EndMap;
+  y << YAML::Key << "gaits" << YAML::Value << YAML::BeginMap;
   for (const GaitRun& gait : gaits) {
     const sim::Summary& s = gait.summary;
-    const auto line = [&](const std::string& key, const std::string& value) {
-      y += "    " + key + ": " + value + "\n";
-    };
-    y += "  " + gait.name + ":\n";
-    line("scenario", gait.scenario.generic_string());
-    line("duration", num(s.duration));
-    line("distance", num(s.distance));
-    line("mean_speed", num(s.mean_speed));
-    line("steady_speed", num(s.steady_speed));
-    line("fell", s.fell ? "true" : "false");
-    line("t_stop", num(s.t_stop));
-    if (s.fell) line("fall_reason", "'" + s.fall_reason + "'");
-    line("torso_ax_range", "[" + num(s.torso_ax_min) + ", " + num(s.torso_ax_max) + "]");
-    line("torso_ax_rms", num(s.torso_ax_rms));
-    line("torso_height_mean", num(s.torso_height_mean));
-    line("F1", num(s.fitness.F1));
-    line("F2", num(s.fitness.F2));
-    line("f_stim", num(s.fitness.f_stim));
-    line("f_fall", num(s.fitness.f_fall));
-    line("f_dis", num(s.fitness.f_dis));
-    line("f_osc", num(s.fitness.f_osc));
-    line("stride_frequency", num(s.gait.stride_frequency));
-    line("strides", std::to_string(s.gait.strides));
-    y += "    duty_factor: {";
-    for (int leg = 0; leg < 4; ++leg)
-      y += std::string(leg ? ", " : "") + kLegs[leg] + ": " + num(s.gait.duty_factor[leg]);
-    y += "}\n";
+    y << YAML::Key;
+    emit_string(y, gait.name);
+    y << YAML::Value << YAML::BeginMap;
+    text("scenario", gait.scenario.generic_string());
+    number("duration", s.duration);
+    number("distance", s.distance);
+    number("mean_speed", s.mean_speed);
+    number("steady_speed", s.steady_speed);
+    y << YAML::Key << "fell" << YAML::Value << s.fell;
+    number("t_stop", s.t_stop);
+    if (s.fell) text("fall_reason", s.fall_reason);
+    y << YAML::Key << "torso_ax_range" << YAML::Value << YAML::Flow << YAML::BeginSeq
+      << yaml_number_text(s.torso_ax_min) << yaml_number_text(s.torso_ax_max) << YAML::EndSeq;
+    number("torso_ax_rms", s.torso_ax_rms);
+    number("torso_height_mean", s.torso_height_mean);
+    number("F1", s.fitness.F1);
+    number("F2", s.fitness.F2);
+    number("f_stim", s.fitness.f_stim);
+    number("f_fall", s.fitness.f_fall);
+    number("f_dis", s.fitness.f_dis);
+    number("f_osc", s.fitness.f_osc);
+    number("stride_frequency", s.gait.stride_frequency);
+    y << YAML::Key << "strides" << YAML::Value << s.gait.strides;
+    y << YAML::Key << "duty_factor" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    for (int leg = 0; leg < kLegCount; ++leg) number(kLegNames[leg], s.gait.duty_factor[leg]);
+    y << YAML::EndMap;
+    y << YAML::EndMap;
   }
-  if (gaits.empty()) y += "  {}\n";
+  y << YAML::EndMap;
   if (pareto) {
-    y += "optimization:\n";
-    y += "  record: " + pareto->record.generic_string() + "\n";
-    y += "  generations:\n";
+    y << YAML::Key << "optimization" << YAML::Value << YAML::BeginMap;
+    text("record", pareto->record.generic_string());
+    y << YAML::Key << "generations" << YAML::Value << YAML::BeginMap;
     for (std::size_t i = 0; i < pareto->figure.generations.size(); ++i) {
       const std::vector<Objectives>& front = pareto->figure.fronts[i];
-      double f1_min = front.empty() ? 0.0 : front.front().F1;  // front is sorted by F1
-      double f2_min = front.empty() ? 0.0 : front.back().F2;   // ... so F2 falls along it
-      y += "    " + std::to_string(pareto->figure.generations[i]) +
-           ": {front_size: " + std::to_string(front.size()) + ", F1_min: " + num(f1_min) +
-           ", F2_min: " + num(f2_min) + "}\n";
+      const double f1_min = front.empty() ? 0.0 : front.front().F1;  // front is sorted by F1
+      const double f2_min = front.empty() ? 0.0 : front.back().F2;   // ... so F2 falls along it
+      y << YAML::Key << pareto->figure.generations[i] << YAML::Value << YAML::Flow << YAML::BeginMap
+        << YAML::Key << "front_size" << YAML::Value << front.size();
+      number("F1_min", f1_min);
+      number("F2_min", f2_min);
+      y << YAML::EndMap;
     }
+    y << YAML::EndMap << YAML::EndMap;
   }
-  return y;
+  y << YAML::EndMap;
+  return emitted_text(y);
 }
 
 }  // namespace
@@ -273,21 +279,14 @@ FiguresReport make_figures(const FiguresOptions& options) {
   figure("fig4_pareto.png",
          [&](const fs::path& png) { pareto = plot_pareto_record(options, data_dir, png); });
   figure("fig5_pf_input.png", [&](const fs::path& png) {
-    render::plot_pf(plot_runs(gaits, per_leg({"pf1", "pf2"})), png.string());
+    render::plot_pf(plot_runs(gaits, sim::columns::per_leg({"pf1", "pf2"})), png.string());
   });
   figure("fig6_snapshots.png", [&](const fs::path& png) { plot_snapshot_rows(gaits, png); });
   figure("fig7_torso.png", [&](const fs::path& png) {
     render::plot_torso(plot_runs(gaits, {"t", "torso_ax", "torso_vx"}), png.string());
   });
   figure("fig8_torque.png", [&](const fs::path& png) {
-    std::vector<std::string> columns;
-    for (const char* leg : {"LF", "RF"})
-      for (const char* joint : {"shoulder", "elbow", "wrist"})
-        columns.push_back(std::string(leg) + "_" + joint + "_torque");
-    for (const char* leg : {"LH", "RH"})
-      for (const char* joint : {"hip", "knee", "ankle"})
-        columns.push_back(std::string(leg) + "_" + joint + "_torque");
-    render::plot_torque(plot_runs(gaits, columns), png.string());
+    render::plot_torque(plot_runs(gaits, sim::columns::per_joint("torque")), png.string());
   });
 
   const fs::path metrics = options.out_dir / "metrics.yaml";

@@ -34,17 +34,18 @@ bool contains(const std::vector<std::string>& lines, const std::string& text) {
   return false;
 }
 
-TEST(ParetoFront, KeepsOnlyNonDominatedPoints) {
-  // (3, 4) is dominated by (2, 3); (5, 1) by (4, 1); the duplicate (2, 3) is kept once.
+TEST(ParetoFront, KeepsOnlyNonDominatedPointsAndEveryTie) {
+  // (3, 4) is dominated by (2, 3); (2, 4) by (2, 3) too (equal F1, worse F2); (5, 1) and (6, 1)
+  // by (4, 1) (equal F2, worse F1). The two equal (2, 3) do not dominate each other: both stay,
+  // as in the optimiser's ranks (optimize::nondominated_ranks gives both rank 0).
   const std::vector<Objectives> front =
-      pareto_front({{3, 4}, {1, 5}, {2, 3}, {5, 1}, {4, 1}, {2, 3}});
-  ASSERT_EQ(front.size(), 3u);
-  EXPECT_EQ(front[0].F1, 1);
-  EXPECT_EQ(front[0].F2, 5);
-  EXPECT_EQ(front[1].F1, 2);
-  EXPECT_EQ(front[1].F2, 3);
-  EXPECT_EQ(front[2].F1, 4);
-  EXPECT_EQ(front[2].F2, 1);
+      pareto_front({{3, 4}, {1, 5}, {2, 3}, {5, 1}, {4, 1}, {2, 3}, {2, 4}, {6, 1}});
+  const std::vector<std::pair<double, double>> expected = {{1, 5}, {2, 3}, {2, 3}, {4, 1}};
+  ASSERT_EQ(front.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(front[i].F1, expected[i].first) << i;
+    EXPECT_EQ(front[i].F2, expected[i].second) << i;
+  }
 }
 
 TEST(EvenlySpacedIndices, FirstAndLastIncluded) {

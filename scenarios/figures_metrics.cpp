@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "engine/common/number_text.hpp"
+
 namespace felis::scenarios {
 
 namespace {
@@ -38,12 +40,6 @@ bool parse_number(const std::string& text, double& value) {
   char* end = nullptr;
   value = std::strtod(text.c_str(), &end);
   return end == text.c_str() + text.size() && std::isfinite(value);
-}
-
-std::string number_text(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
 }
 
 bool is_tolerance_key(const std::string& key) { return key.rfind("check_tolerance", 0) == 0; }

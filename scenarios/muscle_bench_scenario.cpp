@@ -2,12 +2,14 @@
 
 #include <cstdio>
 
+#include "engine/common/number_text.hpp"
 #include "engine/sim/recording.hpp"
 #include "render/plots.hpp"
 #include "scenarios/config/document.hpp"
 #include "scenarios/config/overrides.hpp"
 #include "scenarios/muscle_loader.hpp"
 #include "scenarios/scenario_loader.hpp"
+#include "scenarios/yaml_text.hpp"
 
 namespace felis::scenarios {
 namespace {
@@ -15,11 +17,7 @@ namespace {
 using config::MapReader;
 using config::Range;
 
-std::string num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.9g", v);
-  return buffer;
-}
+std::string num(double v) { return number_text(v); }
 
 }  // namespace
 
@@ -94,15 +92,23 @@ muscle::BenchSample run_muscle_bench_scenario(const MuscleBenchSpec& spec,
                                (out_dir / "curves.png").string());
   }
   const muscle::BenchSample& last = samples.back();
-  std::string y = "scenario: " + spec.name + "\nkind: muscle\n";
-  y += "duration: " + num(spec.duration) + "\n";
-  y += "final_force: " + num(last.force) + "\n";
-  y += "final_force_over_f_max: " + num(last.force / spec.muscle.f_max) + "\n";
-  y += "final_activation: " + num(last.act) + "\n";
-  y += "final_l_ce: " + num(last.l_ce) + "\n";
-  y += "final_l_ce_over_l_opt: " + num(last.l_ce / spec.muscle.l_opt) + "\n";
-  y += "final_v_ce: " + num(last.v_ce) + "\n";
-  sim::write_file_atomically(out_dir / "summary.yaml", y);
+  YAML::Emitter y;
+  y << YAML::BeginMap << YAML::Key << "scenario" << YAML::Value;
+  emit_string(y, spec.name);
+  y << YAML::Key << "kind" << YAML::Value << "muscle";
+  const auto line = [&](const char* key, double value) {
+    y << YAML::Key << key << YAML::Value;
+    emit_number(y, value);
+  };
+  line("duration", spec.duration);
+  line("final_force", last.force);
+  line("final_force_over_f_max", last.force / spec.muscle.f_max);
+  line("final_activation", last.act);
+  line("final_l_ce", last.l_ce);
+  line("final_l_ce_over_l_opt", last.l_ce / spec.muscle.l_opt);
+  line("final_v_ce", last.v_ce);
+  y << YAML::EndMap;
+  sim::write_file_atomically(out_dir / "summary.yaml", emitted_text(y));
   return last;
 }
 

@@ -5,6 +5,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "engine/common/number_text.hpp"
 #include "scenarios/config/closest_name.hpp"
 #include "scenarios/config/document.hpp"
 
@@ -13,20 +14,10 @@ namespace {
 
 using config::MapReader;
 
-std::string num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
-  return buffer;
-}
-
-// A value written into a parameter file: the shortest text that reads back to the same double,
-// so that a file the optimiser writes runs exactly the candidate it evaluated (the gaits are
-// chaotic: one part in 1e14 changes a 5 s distance by percents).
-std::string exact(double v) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
+// A value written into a parameter file or a message: the shortest text that reads back to the
+// same double, so that a file the optimiser writes runs exactly the candidate it evaluated (the
+// gaits are chaotic: one part in 1e14 changes a 5 s distance by percents).
+std::string num(double v) { return number_text(v); }
 
 // "unknown parameter 'G_BFA_LL' (did you mean 'G_BFA_L'?)" at that key.
 [[noreturn]] void fail_unknown(const MapReader& map, const std::string& what,
@@ -140,9 +131,9 @@ std::string format_parameter_file(const ParameterFile& base, const std::vector<d
         throw std::invalid_argument("fewer free values than free parameters");
       value = free_values[next_free++];
     }
-    y += "  " + e.name + ": {value: " + exact(value);
-    if (e.free) y += ", range: [" + exact(e.lower) + ", " + exact(e.upper) + "]";
-    if (e.paper) y += ", paper: " + exact(*e.paper);
+    y += "  " + e.name + ": {value: " + num(value);
+    if (e.free) y += ", range: [" + num(e.lower) + ", " + num(e.upper) + "]";
+    if (e.paper) y += ", paper: " + num(*e.paper);
     y += "}\n";
   }
   if (next_free != free_values.size())

@@ -8,6 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/common/csv.hpp"
+#include "engine/common/number_text.hpp"
+#include "engine/optimize/pareto_front.hpp"
 #include "engine/sim/recording.hpp"
 #include "render/plots.hpp"
 
@@ -16,21 +19,6 @@ namespace felis::scenarios {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string trim(const std::string& text) {
-  const auto begin = text.find_first_not_of(" \t\r");
-  if (begin == std::string::npos) return {};
-  const auto end = text.find_last_not_of(" \t\r");
-  return text.substr(begin, end - begin + 1);
-}
-
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream stream(line);
-  std::string field;
-  while (std::getline(stream, field, ',')) fields.push_back(trim(field));
-  return fields;
-}
 
 std::vector<GenerationFile> generation_files(const fs::path& generations_dir) {
   std::vector<GenerationFile> files;
@@ -76,48 +64,21 @@ std::optional<OptimizationRecord> find_optimization_record(const fs::path& dir, 
 }
 
 std::vector<Objectives> read_objectives(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string line;
-  if (!in || !std::getline(in, line)) throw std::runtime_error("cannot read " + csv.string());
-  const std::vector<std::string> header = split_csv_line(line);
-  const auto column = [&](const char* name) {
-    const auto found = std::find(header.begin(), header.end(), name);
-    if (found == header.end())
-      throw std::runtime_error("no column '" + std::string(name) + "' in " + csv.string());
-    return static_cast<std::size_t>(found - header.begin());
-  };
-  const std::size_t f1 = column("F1"), f2 = column("F2");
+  const CsvTable table = CsvTable::read(csv);
+  const std::size_t f1 = table.column("F1"), f2 = table.column("F2");
   std::vector<Objectives> points;
-  int line_number = 1;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (trim(line).empty()) continue;
-    const std::vector<std::string> fields = split_csv_line(line);
-    try {
-      if (fields.size() <= std::max(f1, f2)) throw std::invalid_argument("short row");
-      points.push_back({std::stod(fields[f1]), std::stod(fields[f2])});
-    } catch (const std::exception&) {
-      throw std::runtime_error(csv.string() + ":" + std::to_string(line_number) +
-                               ": expected numbers in columns F1 and F2");
-    }
-  }
+  for (std::size_t row = 0; row < table.rows(); ++row)
+    points.push_back({table.number(row, f1), table.number(row, f2)});
   return points;
 }
 
 std::vector<Objectives> pareto_front(std::vector<Objectives> points) {
-  // Sweep in order of F1 (ties: smaller F2 first); a point is on the front when its F2 is below
-  // every F2 seen so far.
-  std::sort(points.begin(), points.end(), [](const Objectives& a, const Objectives& b) {
-    return a.F1 < b.F1 || (a.F1 == b.F1 && a.F2 < b.F2);
-  });
+  // The optimiser's non-dominated sort (engine/optimize/pareto_front.hpp), so the figure shows
+  // the front the optimiser ranked: equal points are all on it (neither dominates the other).
+  std::vector<optimize::ObjectiveVector> f;
+  for (const Objectives& point : points) f.push_back({point.F1, point.F2});
   std::vector<Objectives> front;
-  double best_f2 = INFINITY;
-  for (const Objectives& point : points) {
-    if (point.F2 < best_f2) {
-      front.push_back(point);
-      best_f2 = point.F2;
-    }
-  }
+  for (std::size_t i : optimize::pareto_indices(f)) front.push_back(points[i]);
   return front;
 }
 
@@ -144,11 +105,11 @@ ParetoFigure write_pareto_figure(const OptimizationRecord& record, int count,
     std::vector<Objectives> front = pareto_front(read_objectives(file.csv));
     char name[48];
     std::snprintf(name, sizeof name, "pareto_gen_%04d.csv", file.generation);
-    std::string text = "F1,F2\n";
-    char row[64];
+    std::string text;
+    append_csv_row(text, {"F1", "F2"});
     for (const Objectives& point : front) {
-      std::snprintf(row, sizeof row, "%.9g,%.9g\n", point.F1, point.F2);
-      text += row;
+      const double row[2] = {point.F1, point.F2};
+      append_csv_row(text, row, 2);
     }
     sim::write_file_atomically(data_dir / name, text);
     runs.push_back({(data_dir / name).string(), "generation " + std::to_string(file.generation)});

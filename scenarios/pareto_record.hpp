@@ -36,8 +36,9 @@ std::optional<OptimizationRecord> find_optimization_record(const std::filesystem
 // std::runtime_error naming the file if it cannot be read or lacks either column.
 std::vector<Objectives> read_objectives(const std::filesystem::path& csv);
 
-// The non-dominated subset (minimisation of both): no other point is <= in both objectives and
-// < in one. Sorted by F1 ascending; exact duplicates are kept once.
+// The non-dominated subset (minimisation of both): the points no other point dominates (<= in
+// both objectives and < in one), by optimize::pareto_indices. Sorted by F1, then F2; equal points
+// are all kept (neither dominates the other), as the optimiser ranks them.
 std::vector<Objectives> pareto_front(std::vector<Objectives> points);
 
 // Fig. 4 of one record: the fronts of `count` generations (evenly_spaced_indices over the

@@ -2,10 +2,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
+#include "engine/common/csv.hpp"
+#include "engine/sim/timeseries_columns.hpp"
 #include "render/csv_header.hpp"
 #include "render/plots.hpp"
 #include "render/png_writer.hpp"
@@ -16,30 +19,6 @@
 namespace felis::scenarios {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-const std::vector<std::string> kLegs = {"LF", "RF", "LH", "RH"};
-
-std::vector<std::string> torque_columns() {
-  std::vector<std::string> columns;
-  for (const std::string& leg : kLegs) {
-    const bool fore = leg[1] == 'F';
-    for (const char* joint : fore ? std::vector<const char*>{"shoulder", "elbow", "wrist"}
-                                  : std::vector<const char*>{"hip", "knee", "ankle"})
-      columns.push_back(leg + "_" + joint + "_torque");
-  }
-  return columns;
-}
-
-std::vector<std::string> per_leg(const std::vector<std::string>& suffixes) {
-  std::vector<std::string> columns;
-  for (const std::string& leg : kLegs)
-    for (const std::string& suffix : suffixes) columns.push_back(leg + "_" + suffix);
-  return columns;
-}
-
-}  // namespace
 
 render::CameraSpec camera_for(const OutputSpec& output) {
   render::CameraSpec camera;
@@ -154,14 +133,15 @@ int RunRenderer::video_frames_written() const {
   return video_ ? video_->frames_written() : next_video_frame_;
 }
 
-std::string first_missing_column(const fs::path& csv, const std::vector<std::string>& columns) {
-  const render::CsvHeader header(csv.string());
+std::string first_missing_column(const std::vector<std::string>& available,
+                                 const std::vector<std::string>& columns) {
   for (const std::string& column : columns)
-    if (!header.has(column)) return column;
+    if (std::find(available.begin(), available.end(), column) == available.end()) return column;
   return {};
 }
 
-PlotReport write_run_plots(const fs::path& csv, const fs::path& out_dir) {
+PlotReport write_run_plots(const fs::path& csv, const fs::path& out_dir,
+                           const std::vector<std::string>& columns) {
   struct Figure {
     const char* name;
     std::vector<std::string> columns;
@@ -170,20 +150,22 @@ PlotReport write_run_plots(const fs::path& csv, const fs::path& out_dir) {
   };
   const std::vector<Figure> figures = {
       {"torso.png", {"t", "torso_ax", "torso_vx"}, &render::plot_torso},
-      {"torque.png", torque_columns(), &render::plot_torque},
-      {"pf.png", per_leg({"pf1", "pf2"}), &render::plot_pf},
-      {"gait.png", per_leg({"stance"}), &render::plot_gait},
+      {"torque.png", sim::columns::per_joint("torque"), &render::plot_torque},
+      {"pf.png", sim::columns::per_leg({"pf1", "pf2"}), &render::plot_pf},
+      {"gait.png", sim::columns::per_leg({"stance"}), &render::plot_gait},
   };
   PlotReport report;
-  const std::vector<render::PlotRun> runs = {{csv.string(), ""}};
   const bool has_csv = fs::exists(csv);
+  const std::vector<std::string> header =
+      !columns.empty() || !has_csv ? columns : CsvTable::read_header(csv);
+  const std::vector<render::PlotRun> runs = {{csv.string(), "", header}};
   for (const Figure& figure : figures) {
     if (!has_csv) {
       report.skipped.push_back(std::string(figure.name) + ": no " + csv.string());
       continue;
     }
-    std::string missing = first_missing_column(csv, {"t"});
-    if (missing.empty()) missing = first_missing_column(csv, figure.columns);
+    std::string missing = first_missing_column(header, {"t"});
+    if (missing.empty()) missing = first_missing_column(header, figure.columns);
     if (!missing.empty()) {
       report.skipped.push_back(std::string(figure.name) + ": no column '" + missing + "' in " +
                                csv.string());

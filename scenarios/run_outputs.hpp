@@ -92,8 +92,8 @@ struct PlotReport {
   std::vector<std::string> skipped;            // "pf.png: no column 'LF_pf1' in ..."
 };
 
-// The first of `columns` absent from the CSV header `csv`, or "" when all are present.
-std::string first_missing_column(const std::filesystem::path& csv,
+// The first of `columns` absent from `available` (a CSV's header), or "" when all are present.
+std::string first_missing_column(const std::vector<std::string>& available,
                                  const std::vector<std::string>& columns);
 
 // The gnuplot figures of one run folder, chosen by what its files contain:
@@ -101,6 +101,9 @@ std::string first_missing_column(const std::filesystem::path& csv,
 //   pf.png (Fig. 5: <leg>_pf1, <leg>_pf2), gait.png (footfalls: <leg>_stance) from `csv`;
 //   muscle_curves.png from force_length.csv / force_velocity.csv in out_dir (the muscle bench).
 // A figure whose columns are absent is skipped (listed in `skipped`); a gnuplot failure throws.
-PlotReport write_run_plots(const std::filesystem::path& csv, const std::filesystem::path& out_dir);
+// `columns`: the CSV's header when it is in memory (sim::Recording::columns()); empty: read from
+// the file.
+PlotReport write_run_plots(const std::filesystem::path& csv, const std::filesystem::path& out_dir,
+                           const std::vector<std::string>& columns = {});
 
 }  // namespace felis::scenarios

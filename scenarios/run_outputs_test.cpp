@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/common/csv.hpp"
 #include "render/png_reader.hpp"
 #include "render/subprocess.hpp"
 #include "scenarios/runner.hpp"
@@ -207,8 +208,9 @@ TEST(WriteRunPlots, ThePlotSetFollowsTheColumns) {
 TEST(FirstMissingColumn, NamesTheFirstAbsentOne) {
   const fs::path dir = scratch_dir("missing_column");
   std::ofstream(dir / "a.csv") << "t, x ,y\n0,1,2\n";
-  EXPECT_EQ(first_missing_column(dir / "a.csv", {"t", "x", "y"}), "");
-  EXPECT_EQ(first_missing_column(dir / "a.csv", {"t", "z", "w"}), "z");
+  const std::vector<std::string> header = CsvTable::read_header(dir / "a.csv");
+  EXPECT_EQ(first_missing_column(header, {"t", "x", "y"}), "");
+  EXPECT_EQ(first_missing_column(header, {"t", "z", "w"}), "z");
 }
 
 }  // namespace

@@ -31,7 +31,7 @@ void write_run_files(const ScenarioSpec& spec, const sim::EpisodeResult& result,
   if (spec.output.summary)
     sim::write_file_atomically(out_dir / "summary.yaml", format_summary(spec.name, result.summary));
   if (spec.output.plots) {
-    const PlotReport plots = write_run_plots(csv, out_dir);
+    const PlotReport plots = write_run_plots(csv, out_dir, result.recording.columns());
     if (progress)
       for (const std::string& skipped : plots.skipped)
         std::fprintf(stderr, "felis run: plot skipped: %s\n", skipped.c_str());

@@ -2,47 +2,20 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <algorithm>
-#include <cctype>
-#include <charconv>
-#include <cmath>
+#include "engine/common/legs.hpp"
+#include "engine/common/number_text.hpp"
+#include "scenarios/yaml_text.hpp"
 
 namespace felis::scenarios {
 namespace {
 
-// The shortest text that reads back as the same double (std::to_chars), in YAML's spelling of
-// the non-finite values.
-std::string num(double v) {
-  if (std::isnan(v)) return ".nan";
-  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
-  char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
-  return std::string(buffer, end);
-}
-
-// A name that a YAML reader would take for something other than a string (a number, a bool,
-// null, ...) or that holds characters beyond letters, digits, '_', '-' and '.': double-quoted.
-// The emitter would quote the special characters itself, but not "123" or "yes".
-bool needs_quotes(const std::string& name) {
-  if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0]))) return true;
-  for (char c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.')
-      return true;
-  std::string lower(name);
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  for (const char* word : {"true", "false", "yes", "no", "on", "off", "y", "n", "null"})
-    if (lower == word) return true;
-  return false;
-}
-
-constexpr const char* kLegs[4] = {"LF", "RF", "LH", "RH"};
+std::string num(double v) { return yaml_number_text(v); }
 
 template <typename T, typename Format>
 void per_leg(YAML::Emitter& y, const char* key, const std::array<T, 4>& values, Format format) {
   y << YAML::Key << key << YAML::Value << YAML::BeginMap;
   for (int leg = 0; leg < 4; ++leg)
-    y << YAML::Key << kLegs[leg] << YAML::Value << format(values[leg]);
+    y << YAML::Key << kLegNames[leg] << YAML::Value << format(values[leg]);
   y << YAML::EndMap;
 }
 
@@ -58,8 +31,7 @@ std::string format_summary(const std::string& scenario_name, const sim::Summary&
   auto integer = [](int v) { return std::to_string(v); };
   y << YAML::BeginMap;
   y << YAML::Key << "scenario" << YAML::Value;
-  if (needs_quotes(scenario_name)) y << YAML::DoubleQuoted;
-  y << scenario_name;
+  emit_string(y, scenario_name);
   line("duration", num(s.duration));
   line("mass", num(s.mass));
   line("distance", num(s.distance));
@@ -87,7 +59,7 @@ std::string format_summary(const std::string& scenario_name, const sim::Summary&
   line("strides", std::to_string(s.gait.strides));
   y << YAML::Key << "phase_offset" << YAML::Value << YAML::BeginMap;
   for (int leg : {0, 1, 3})
-    y << YAML::Key << kLegs[leg] << YAML::Value << num(s.gait.phase_offset[leg]);
+    y << YAML::Key << kLegNames[leg] << YAML::Value << num(s.gait.phase_offset[leg]);
   y << YAML::EndMap;
   line("steps", std::to_string(s.steps));
   // The gait measures of the optimiser's objective (docs/configuration.md, "Outputs").
@@ -102,7 +74,7 @@ std::string format_summary(const std::string& scenario_name, const sim::Summary&
   line("speed_fluctuation", num(s.speed_fluctuation));
   line("forward_window_fraction", num(s.forward_window_fraction));
   y << YAML::EndMap;
-  return std::string(y.c_str()) + "\n";
+  return emitted_text(y);
 }
 
 }  // namespace felis::scenarios

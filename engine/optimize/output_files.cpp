@@ -6,6 +6,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "engine/common/number_text.hpp"
+
 namespace felis::optimize {
 
 std::string generation_file_name(unsigned generation) {
@@ -14,15 +16,7 @@ std::string generation_file_name(unsigned generation) {
   return buffer;
 }
 
-std::string format_number(double value) {
-  // The shortest %.{15,16,17}g that reads back exactly: exact and still readable.
-  char buffer[40];
-  for (int precision = 15; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
-  return buffer;
-}
+std::string format_number(double value) { return number_text(value); }
 
 std::string format_population_csv(const std::vector<std::string>& names,
                                   const std::vector<std::string>& value_names,

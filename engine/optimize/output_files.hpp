@@ -16,7 +16,7 @@ using felis::write_file_atomically;
 /// "gen_0003.csv" for generation 3 (generation 0 is the initial population).
 std::string generation_file_name(unsigned generation);
 
-/// A number as CSV text: shortest form that reads back to the same double ("%.17g").
+/// A number as CSV text: number_text() (engine/common/number_text.hpp).
 std::string format_number(double value);
 
 /// One row per individual, in population order:

@@ -13,6 +13,13 @@
 
 namespace felis::sim {
 
+// The episode's own stance detector: a measurement, not a control decision. It is used only for a
+// controller that makes no stance decision of its own (Controller::stance_flags() == nullptr: the
+// stand and posture controllers). A ReflexCpgController switches its muscles between the stance
+// and swing laws with its own detector (ControllerParams::stance_F_on / stance_F_off, 0.05 / 0.02
+// body weight by default, tuned with the gaits); the episode then records and measures that one,
+// so `<leg>_stance` is the state the laws saw. The thresholds here are lower because nothing
+// acts on them: any load is contact.
 struct StanceThresholds {
   // A foot enters stance when its normal force rises above `on` and leaves it when the force falls
   // below `off` (hysteresis), both as fractions of the animal's weight m g.

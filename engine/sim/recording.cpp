@@ -1,8 +1,8 @@
 #include "engine/sim/recording.hpp"
 
-#include <charconv>
-#include <cstdio>
 #include <stdexcept>
+
+#include "engine/common/csv.hpp"
 
 namespace felis::sim {
 
@@ -27,24 +27,22 @@ std::vector<double> Recording::series(const std::string& name) const {
   return out;
 }
 
-void Recording::write_csv(const std::filesystem::path& path) const {
+void Recording::write_csv(const std::filesystem::path& path, const std::vector<int>& picked) const {
+  const std::size_t width = columns_.size();
   std::string text;
   text.reserve(data_.size() * 12 + 1024);
-  for (std::size_t i = 0; i < columns_.size(); ++i) {
-    if (i) text += ',';
-    text += columns_[i];
-  }
-  text += '\n';
-  char buffer[32];
-  for (std::size_t r = 0; r < rows(); ++r) {
-    for (std::size_t c = 0; c < columns_.size(); ++c) {
-      if (c) text += ',';
-      // The shortest text that reads back as the same double: the file holds the exact numbers.
-      const auto end =
-          std::to_chars(buffer, buffer + sizeof buffer, at(r, static_cast<int>(c))).ptr;
-      text.append(buffer, end);
+  if (picked.empty()) {
+    append_csv_row(text, columns_);
+    for (std::size_t r = 0; r < rows(); ++r) append_csv_row(text, &data_[r * width], width);
+  } else {
+    std::vector<std::string> names;
+    for (int c : picked) names.push_back(columns_.at(static_cast<std::size_t>(c)));
+    append_csv_row(text, names);
+    std::vector<double> row(picked.size());
+    for (std::size_t r = 0; r < rows(); ++r) {
+      for (std::size_t i = 0; i < picked.size(); ++i) row[i] = at(r, picked[i]);
+      append_csv_row(text, row.data(), row.size());
     }
-    text += '\n';
   }
   write_file_atomically(path, text);
 }

@@ -20,9 +20,9 @@ class Recording {
   double at(std::size_t row, int column) const { return data_[row * columns_.size() + column]; }
   std::vector<double> series(const std::string& name) const;
   // CSV with one header row, every number the shortest text that reads back as the same double
-  // (std::to_chars); written to a temporary file and renamed, so a reader never sees a
-  // half-written file.
-  void write_csv(const std::filesystem::path& path) const;
+  // (engine/common/csv.hpp); written to a temporary file and renamed, so a reader never sees a
+  // half-written file. `picked`: the column indices written, in that order (empty: all).
+  void write_csv(const std::filesystem::path& path, const std::vector<int>& picked = {}) const;
 
  private:
   std::vector<std::string> columns_;
