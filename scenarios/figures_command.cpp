@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <optional>
+#include <set>
 #include <stdexcept>
 
 #include "engine/common/atomic_file.hpp"
@@ -42,19 +43,14 @@ struct GaitRun {
 // The recorded columns the figures draw: torso (Fig. 7), joint torques (Fig. 8), stance, PF and
 // RG signals (Fig. 5). Absent ones are simply not written.
 bool figure_column(const std::string& name) {
-  if (name == "t" || name.rfind("torso_", 0) == 0) return true;
-  const auto ends_with = [&](const std::string& suffix) {
-    return name.size() > suffix.size() &&
-           name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
-  };
-  const bool leg_column = name.size() > 3 && name[2] == '_';
-  if (!leg_column) return false;
-  const std::string rest = name.substr(3);
-  if (rest == "stance" || rest == "grf" || rest == "pf1" || rest == "pf2" || rest == "rg")
-    return true;
-  // <leg>_<joint>_torque, not _passive_torque.
-  return ends_with("_torque") && !ends_with("_passive_torque") &&
-         rest.find('_') == rest.size() - std::string("_torque").size();
+  static const std::set<std::string> wanted = [] {
+    std::set<std::string> names{sim::columns::kTime};
+    for (const auto& group : {sim::columns::torso_columns(), sim::columns::per_joint("torque"),
+                              sim::columns::per_leg({"stance", "grf", "pf1", "pf2", "rg"})})
+      names.insert(group.begin(), group.end());
+    return names;
+  }();
+  return wanted.count(name) > 0;
 }
 
 // Writes the figure columns of `recording` to `csv`; returns their names (the file's header).

@@ -47,11 +47,17 @@ inline std::vector<std::string> per_joint(const std::string& quantity,
   return names;
 }
 
+/// The torso's columns: position, velocity, acceleration (mean over the recording interval) and
+/// attitude.
+inline std::vector<std::string> torso_columns() {
+  return {"torso_x",  "torso_y",  "torso_z",     "torso_vx",   "torso_vy", "torso_vz",
+          "torso_ax", "torso_az", "torso_pitch", "torso_roll", "torso_yaw"};
+}
+
 /// The columns every episode records, before the controller's channels.
 inline std::vector<std::string> body_columns() {
-  std::vector<std::string> c{kTime,      "torso_x",     "torso_y",    "torso_z",
-                             "torso_vx", "torso_vy",    "torso_vz",   "torso_ax",
-                             "torso_az", "torso_pitch", "torso_roll", "torso_yaw"};
+  std::vector<std::string> c{kTime};
+  for (const std::string& name : torso_columns()) c.push_back(name);
   for (int leg = 0; leg < kLegCount; ++leg) {
     c.push_back(leg_column(leg, "grf"));
     c.push_back(leg_column(leg, "stance"));
