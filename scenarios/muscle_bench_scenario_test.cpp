@@ -1,6 +1,7 @@
 #include "scenarios/muscle_bench_scenario.hpp"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <fstream>
@@ -27,6 +28,20 @@ TEST(MuscleBenchScenario, IsometricCaseSettlesAtFmax) {
   EXPECT_EQ(header, "t,stim,act,l_mtu,l_ce,v_ce,force");
   EXPECT_TRUE(fs::exists(out / "curves_fl.csv"));
   EXPECT_TRUE(fs::exists(out / "summary.yaml"));
+  fs::remove_all(out);
+}
+
+TEST(MuscleBenchScenario, SummaryReadsBackAnyNameAndTheExactForce) {
+  MuscleBenchSpec spec =
+      load_muscle_bench(fs::path(FELIS_SOURCE_DIR) / "configs/muscle/isometric.yaml");
+  spec.name = "walk: fast #1";
+  spec.curves = false;
+  const fs::path out = fs::temp_directory_path() / "felis_bench_name";
+  const muscle::BenchSample last = run_muscle_bench_scenario(spec, out);
+  const YAML::Node summary = YAML::LoadFile((out / "summary.yaml").string());
+  EXPECT_EQ(summary["scenario"].as<std::string>(), "walk: fast #1");
+  EXPECT_EQ(summary["kind"].as<std::string>(), "muscle");
+  EXPECT_EQ(summary["final_force"].as<double>(), last.force);  // every digit, not %.9g
   fs::remove_all(out);
 }
 
