@@ -266,19 +266,22 @@ TEST(RunNsga2, AnotherBatchEvaluatorGivesTheSameFiles) {
 }
 
 TEST(RunNsga2, TemporariesOfAKilledWriteAreRemoved) {
-  // A kill during write_file_atomically leaves NAME.tmp behind; the next run (resumed or not)
-  // must not leave it lying around as if it were an output.
+  // A kill -9 during write_file_atomically leaves .NAME.tmp-<pid>-<n>.EXT (older builds:
+  // NAME.tmp) behind; the next run (resumed or not) must not leave it lying around as if it
+  // were an output.
   const Zdt1Objective zdt1(3);
   const fs::path folder = fresh_folder("torn_temporaries");
   run_in(folder, zdt1, zdt1.parameters(), tiny_settings(2));
-  for (const fs::path& torn : {folder / "checkpoint.bin.tmp", folder / "best.yaml.tmp",
-                               folder / "generations" / "gen_0002.csv.tmp"})
+  for (const fs::path& torn :
+       {folder / "checkpoint.bin.tmp", folder / "best.yaml.tmp",
+        folder / "generations" / "gen_0002.csv.tmp", folder / ".checkpoint.tmp-4242-0.bin",
+        folder / "generations" / ".gen_0003.tmp-4242-7.csv"})
     std::ofstream(torn) << "half a fi";
   Nsga2Settings longer = tiny_settings(2);
   longer.generations = 4;
   run_in(folder, zdt1, zdt1.parameters(), longer, /*resume=*/true);
   for (const auto& entry : fs::recursive_directory_iterator(folder))
-    EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
+    EXPECT_FALSE(is_temporary_sibling(entry.path())) << entry.path();
 }
 
 }  // namespace
