@@ -1,11 +1,10 @@
 #include "engine/optimize/output_files.hpp"
 
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <numeric>
 #include <stdexcept>
 
+#include "engine/common/csv.hpp"
 #include "engine/common/number_text.hpp"
 
 namespace felis::optimize {
@@ -29,15 +28,18 @@ std::string format_population_csv(const std::vector<std::string>& names,
     order.resize(x.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
   }
-  std::string csv = "index";
-  for (const std::string& name : names) csv += "," + name;
-  for (const std::string& name : value_names) csv += "," + name;
-  csv += ",rank\n";
+  std::vector<std::string> fields = {"index"};
+  fields.insert(fields.end(), names.begin(), names.end());
+  fields.insert(fields.end(), value_names.begin(), value_names.end());
+  fields.push_back("rank");
+  std::string csv;
+  append_csv_row(csv, fields);
   for (std::size_t i : order) {
-    csv += std::to_string(i);
-    for (double value : x[i]) csv += "," + format_number(value);
-    for (double value : values[i]) csv += "," + format_number(value);
-    csv += "," + std::to_string(rank[i]) + "\n";
+    fields = {std::to_string(i)};
+    for (double value : x[i]) fields.push_back(format_number(value));
+    for (double value : values[i]) fields.push_back(format_number(value));
+    fields.push_back(std::to_string(rank[i]));
+    append_csv_row(csv, fields);
   }
   return csv;
 }
