@@ -5,8 +5,8 @@ felis_library(felis_scenarios
   SOURCES model_loader.cpp scenario_loader.cpp controller_factory.cpp summary_writer.cpp
           runner.cpp bench_command.cpp bench_parts.cpp muscle_loader.cpp parameter_file.cpp
           parameter_defaults.cpp muscle_bench_scenario.cpp export_command.cpp config_value.cpp
-          run_outputs.cpp pareto_record.cpp figures_metrics.cpp figures_command.cpp
-  DEPS felis_config felis_sim felis_render)
+          run_outputs.cpp pareto_record.cpp figures_metrics.cpp figures_command.cpp yaml_text.cpp
+  DEPS felis_config felis_sim felis_render felis_optimize)
 
 # `felis optimize` (engine/optimize underneath) and `felis validate`, which knows every file kind.
 felis_library(felis_optimize_command
@@ -35,6 +35,13 @@ add_test(NAME validate_configs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_configs_test.sh $<TARGET_FILE:felis>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(validate_configs PROPERTIES TIMEOUT 300)
+
+# Issue 15: a `felis run` killed with SIGTERM or SIGINT leaves no temporary file.
+add_test(NAME run_killed_leaves_no_temporary
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_killed_test.sh $<TARGET_FILE:felis>
+                 ${CMAKE_CURRENT_BINARY_DIR}/run_killed
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(run_killed_leaves_no_temporary PROPERTIES TIMEOUT 120)
 
 # Issue 14's done-when on the committed gait search: threads 1 = threads 2 = kill -9 + --resume.
 add_test(NAME optimize_gait_threads_and_resume

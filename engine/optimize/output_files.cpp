@@ -1,10 +1,11 @@
 #include "engine/optimize/output_files.hpp"
 
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <numeric>
 #include <stdexcept>
+
+#include "engine/common/csv.hpp"
+#include "engine/common/number_text.hpp"
 
 namespace felis::optimize {
 
@@ -14,15 +15,7 @@ std::string generation_file_name(unsigned generation) {
   return buffer;
 }
 
-std::string format_number(double value) {
-  // The shortest %.{15,16,17}g that reads back exactly: exact and still readable.
-  char buffer[40];
-  for (int precision = 15; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
-  return buffer;
-}
+std::string format_number(double value) { return number_text(value); }
 
 std::string format_population_csv(const std::vector<std::string>& names,
                                   const std::vector<std::string>& value_names,
@@ -35,15 +28,18 @@ std::string format_population_csv(const std::vector<std::string>& names,
     order.resize(x.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
   }
-  std::string csv = "index";
-  for (const std::string& name : names) csv += "," + name;
-  for (const std::string& name : value_names) csv += "," + name;
-  csv += ",rank\n";
+  std::vector<std::string> fields = {"index"};
+  fields.insert(fields.end(), names.begin(), names.end());
+  fields.insert(fields.end(), value_names.begin(), value_names.end());
+  fields.push_back("rank");
+  std::string csv;
+  append_csv_row(csv, fields);
   for (std::size_t i : order) {
-    csv += std::to_string(i);
-    for (double value : x[i]) csv += "," + format_number(value);
-    for (double value : values[i]) csv += "," + format_number(value);
-    csv += "," + std::to_string(rank[i]) + "\n";
+    fields = {std::to_string(i)};
+    for (double value : x[i]) fields.push_back(format_number(value));
+    for (double value : values[i]) fields.push_back(format_number(value));
+    fields.push_back(std::to_string(rank[i]));
+    append_csv_row(csv, fields);
   }
   return csv;
 }

@@ -7,6 +7,7 @@
 
 #include "scenarios/config/base_file.hpp"
 #include "scenarios/config/document_state.hpp"
+#include "scenarios/config/text_check.hpp"
 #include "scenarios/config/yaml_syntax_error.hpp"
 
 namespace felis::config {
@@ -66,6 +67,8 @@ std::shared_ptr<DocumentState> load_document_state(
 std::shared_ptr<DocumentState> parse_document_state(
     const std::string& text, const std::string& pretend_path,
     const std::vector<std::filesystem::path>& chain) {
+  if (const auto not_text = find_non_text(text))
+    throw ConfigError(pretend_path, not_text->mark, not_text->message);
   auto state = std::make_shared<DocumentState>();
   state->file = pretend_path;
   state->directory = std::filesystem::path(pretend_path).parent_path();
