@@ -144,6 +144,8 @@ parameters:
   stance_F_off: {value: 0.02}   # swing when it drops below 2 % of body weight (hysteresis)
   force_delay: {value: 0.0}     # s; no neural delay (the paper names none; Geyer uses 5-20 ms)
   length_delay: {value: 0.0}    # s; no neural delay
+  velocity_filter_tau: {value: 0.0}  # s; fibre-velocity afferents unfiltered (ours, issue 17)
+  force_filter_tau: {value: 0.0}  # s; ground-force afferents unfiltered (ours, issue 17)
 
 options:
   stretch_force_combination: product     # eqs 8, 9, 16, 17: "G^F F . G^l (l - l_off)" as printed (product | sum)

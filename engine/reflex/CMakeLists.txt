@@ -8,6 +8,7 @@ felis_library(felis_reflex
     stance_detector.cpp
     swing_gate.cpp
     delay_line.cpp
+    low_pass.cpp
     hindlimb_reflex.cpp
     forelimb_reflex.cpp
     reflex_controller.cpp
@@ -21,6 +22,7 @@ felis_test(felis_reflex_test
     stance_detector_test.cpp
     swing_gate_test.cpp
     delay_line_test.cpp
+    low_pass_test.cpp
     hindlimb_reflex_test.cpp
     forelimb_reflex_test.cpp
     reflex_controller_test.cpp

@@ -148,6 +148,9 @@ void validate(const ControllerParams& params) {
   if (params.force_delay < 0.0 || params.length_delay < 0.0) {
     throw std::invalid_argument("neural delays must not be negative");
   }
+  if (params.velocity_filter_tau < 0.0 || params.force_filter_tau < 0.0) {
+    throw std::invalid_argument("afferent filter time constants must not be negative");
+  }
   if (params.swing_onset_unload < 0.0) {
     throw std::invalid_argument("swing_onset_unload must not be negative");
   }

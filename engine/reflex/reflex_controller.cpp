@@ -62,6 +62,8 @@ ReflexController::ReflexController(const ControllerParams& params, double body_w
   length_delays_ = make_delays<kNumMuscles>(params_.length_delay, control_dt);
   muscle_force_delays_ = make_delays<kNumMuscles>(params_.force_delay, control_dt);
   velocity_delays_ = make_delays<kNumMuscles>(params_.length_delay, control_dt);
+  force_filters_.fill(LowPass(params_.force_filter_tau, control_dt));
+  velocity_filters_.fill(LowPass(params_.velocity_filter_tau, control_dt));
 }
 
 void ReflexController::reset() {
@@ -69,6 +71,8 @@ void ReflexController::reset() {
   for (auto& line : length_delays_) line.reset();
   for (auto& line : muscle_force_delays_) line.reset();
   for (auto& line : velocity_delays_) line.reset();
+  for (auto& filter : force_filters_) filter.reset();
+  for (auto& filter : velocity_filters_) filter.reset();
 }
 
 std::array<double, kNumMuscles> ReflexController::step(const ReflexInputs& inputs) {
@@ -81,8 +85,8 @@ std::array<double, kNumMuscles> ReflexController::step(const ReflexInputs& input
   }
   std::array<double, kNumLegs> force{};
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    force[leg] = force_delays_[leg].push(
-        force_signal(inputs.ground_force[leg], body_weight_, params_.options.force_measure));
+    force[leg] = force_delays_[leg].push(force_filters_[leg].step(
+        force_signal(inputs.ground_force[leg], body_weight_, params_.options.force_measure)));
   }
   std::array<double, kNumMuscles> length{};
   for (int m = 0; m < kNumMuscles; ++m) length[m] = length_delays_[m].push(inputs.fibre_length[m]);
@@ -92,7 +96,7 @@ std::array<double, kNumMuscles> ReflexController::step(const ReflexInputs& input
   for (int m = 0; m < kNumMuscles; ++m) {
     const double f_max = inputs.max_force[m];
     own_force[m] = muscle_force_delays_[m].push(f_max > 0.0 ? inputs.muscle_force[m] / f_max : 0.0);
-    velocity[m] = velocity_delays_[m].push(inputs.fibre_velocity[m]);
+    velocity[m] = velocity_delays_[m].push(velocity_filters_[m].step(inputs.fibre_velocity[m]));
   }
 
   std::array<double, kNumMuscles> stimulation{};

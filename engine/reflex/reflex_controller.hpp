@@ -13,6 +13,7 @@
 
 #include "engine/reflex/controller_params.hpp"
 #include "engine/reflex/delay_line.hpp"
+#include "engine/reflex/low_pass.hpp"
 #include "engine/reflex/muscle_layout.hpp"
 
 namespace felis::reflex {
@@ -47,7 +48,7 @@ class ReflexController {
   // One control sample: the 20 stimulations, each in [0.01, 1].
   std::array<double, kNumMuscles> step(const ReflexInputs& inputs);
 
-  // Forgets the delay-line history.
+  // Forgets the delay-line and filter history.
   void reset();
 
   const ControllerParams& params() const { return params_; }  // as resolved
@@ -60,6 +61,8 @@ class ReflexController {
   std::array<DelayLine, kNumMuscles> length_delays_;
   std::array<DelayLine, kNumMuscles> muscle_force_delays_;
   std::array<DelayLine, kNumMuscles> velocity_delays_;
+  std::array<LowPass, kNumLegs> force_filters_;        // force_filter_tau
+  std::array<LowPass, kNumMuscles> velocity_filters_;  // velocity_filter_tau
 };
 
 }  // namespace felis::reflex

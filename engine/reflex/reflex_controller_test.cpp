@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <stdexcept>
+
 namespace felis::reflex {
 namespace {
 
@@ -79,6 +82,41 @@ TEST(ReflexController, ForceDelayInSamples) {
   reflex.reset();
   in.ground_force[kLF] = 8.0;
   EXPECT_NEAR(reflex.step(in)[rf_we], 0.25, kTol);
+}
+
+TEST(ReflexController, ForceFilterLowPassesTheForceTheLawsRead) {
+  // RF's WE reads F^A = LF's force (eq 20: 0.05 + 1.0 F^A). LF steps from 0.2 to 0.5 body weight;
+  // with tau = 10 ms at 1 ms the law must see 0.2 + 0.3 (1 - e^{-k/10}) after k samples.
+  ControllerParams p = simple_params();
+  p.force_filter_tau = 0.01;
+  ReflexController reflex(p, kWeight, 0.001);
+  ReflexInputs in = rest_inputs();
+  const int rf_we = flat_muscle_index(kRF, fore::WE);
+  EXPECT_NEAR(reflex.step(in)[rf_we], 0.25, kTol);  // primed at 0.2 BW: no start-up transient
+  in.ground_force[kLF] = 20.0;
+  for (int k = 1; k <= 5; ++k)
+    EXPECT_NEAR(reflex.step(in)[rf_we], 0.05 + 0.2 + 0.3 * (1.0 - std::exp(-k / 10.0)), 1e-12);
+  reflex.reset();
+  EXPECT_NEAR(reflex.step(in)[rf_we], 0.55, kTol);  // primed again, at 0.5 BW
+}
+
+TEST(ReflexController, VelocityFilterLowPassesTheFibreVelocityOfThePosturalReflex) {
+  // LF's EF in stance (eq 19 + the postural reflex, fibre at l_opt): 0.05 + G_stance_V v / l_opt.
+  // v steps from 0 to 0.003 m/s = 0.1 l_opt/s; with G_stance_V = 2 and tau = 5 ms the law must
+  // see 0.05 + 0.2 (1 - e^{-k/5}) after k samples of 1 ms.
+  ControllerParams p = simple_params();
+  p.G_stance_V = 2.0;
+  p.velocity_filter_tau = 0.005;
+  ReflexController reflex(p, kWeight, 0.001);
+  ReflexInputs in = rest_inputs();
+  in.max_force.fill(100.0);
+  const int lf_ef = flat_muscle_index(kLF, fore::EF);
+  EXPECT_NEAR(reflex.step(in)[lf_ef], 0.05, kTol);
+  in.fibre_velocity[lf_ef] = 0.003;
+  for (int k = 1; k <= 5; ++k)
+    EXPECT_NEAR(reflex.step(in)[lf_ef], 0.05 + 0.2 * (1.0 - std::exp(-k / 5.0)), 1e-12);
+  p.velocity_filter_tau = -0.001;
+  EXPECT_THROW(ReflexController(p, kWeight, 0.001), std::invalid_argument);
 }
 
 TEST(ReflexController, AllOutputsInValidRangeAndDeterministic) {
