@@ -138,6 +138,7 @@ parameters:
   swing_onset_rg: {value: 0.0}  # RG output that starts a swing with options.swing_onset: cpg
   swing_onset_delay: {value: 0.0}  # s; no CPG-started swing before this time
   swing_onset_unload: {value: 0.1}  # body weight; with options.swing_onset_gate: unload, a CPG swing waits for the foot load to fall below this
+  swing_onset_early_rg: {value: -0.2}  # rising RG output above which an unloaded leg may swing early, with options.swing_onset_early (ours, issue 17)
 
   # --- Sensing (not in the paper) ---
   stance_F_on: {value: 0.05}    # stance when the foot force exceeds 5 % of body weight
@@ -172,3 +173,4 @@ options:
   vestibular_side: both                  # vestibular reflex on every stance leg, signed, or only on the low side (both | low)
   stretch_reference: optimal             # eqs 8, 9, 16, 17: stance stretch from l_opt, or from the standing fibre length (optimal | standing)
   swing_onset_gate: none                 # swing_onset: cpg: the RG crossing alone, or also the foot unloaded below swing_onset_unload (none | unload)
+  swing_onset_early: none                # swing_onset: cpg: an unloaded leg may also swing in its late extensor phase (none | forelimbs | all)

@@ -47,7 +47,7 @@ TEST(OptionTable, NamesUniqueAndChoicesRoundTrip) {
     EXPECT_FALSE(option.set("no_such_choice"));
     EXPECT_EQ(option.get(), before);
   }
-  EXPECT_EQ(names.size(), 24u);
+  EXPECT_EQ(names.size(), 25u);
 }
 
 TEST(OptionTable, SetChangesTheEnumField) {

@@ -2,13 +2,15 @@
 
 namespace felis::reflex {
 
-SwingGate::SwingGate(const ControllerParams& params)
+SwingGate::SwingGate(const ControllerParams& params, bool early)
     : onset_(params.options.swing_onset),
       end_(params.options.swing_end),
       onset_gate_(params.options.swing_onset_gate),
       threshold_(params.swing_onset_rg),
       unload_(params.swing_onset_unload),
-      delay_(params.swing_onset_delay) {}
+      delay_(params.swing_onset_delay),
+      early_(early),
+      early_rg_(params.swing_onset_early_rg) {}
 
 bool SwingGate::update(bool loaded, double rg_output, double t, double load) {
   if (onset_ == SwingOnset::load) {
@@ -17,9 +19,10 @@ bool SwingGate::update(bool loaded, double rg_output, double t, double load) {
   }
   const bool above = rg_output > threshold_;
   if (!in_swing_ && started_ && above && !above_ && t >= delay_) {  // burst begins
-    if (onset_gate_ == SwingOnsetGate::none)
+    if (onset_gate_ == SwingOnsetGate::none) {
       in_swing_ = true;
-    else
+      burst_seen_ = true;
+    } else
       requested_ = true;
   }
   if (requested_ && !above) requested_ = false;  // the burst ended with the foot still loaded
@@ -27,8 +30,21 @@ bool SwingGate::update(bool loaded, double rg_output, double t, double load) {
     in_swing_ = true;
     requested_ = false;
   }
+  // Early swing: the foot has unloaded in the late extensor phase (output rising, not yet at the
+  // burst). The rising condition keeps a leg that is still in the air after its burst from
+  // starting again as the output falls back through swing_onset_early_rg.
+  // The foot must have been loaded since the last swing (not the drop at the start).
+  if (loaded && !in_swing_) landed_ = true;
+  if (early_ && landed_ && !in_swing_ && started_ && !above && rg_output > early_rg_ &&
+      rg_output > last_rg_ && load < unload_ && t >= delay_) {
+    in_swing_ = true;
+    burst_seen_ = false;
+  }
+  if (in_swing_) landed_ = false;
+  if (in_swing_ && above) burst_seen_ = true;
   const bool burst_over = end_ == SwingEnd::burst || loaded;  // touch-down, or the burst's end
-  if (in_swing_ && burst_over && !above) in_swing_ = false;
+  if (in_swing_ && burst_seen_ && burst_over && !above) in_swing_ = false;
+  last_rg_ = rg_output;
   above_ = above;
   started_ = true;
   return !in_swing_;
@@ -36,13 +52,19 @@ bool SwingGate::update(bool loaded, double rg_output, double t, double load) {
 
 void SwingGate::reset() {
   in_swing_ = false;
+  burst_seen_ = false;
+  landed_ = false;
+  last_rg_ = 0.0;
   requested_ = false;
   above_ = false;
   started_ = false;
 }
 
 LegSwingGates::LegSwingGates(const ControllerParams& params)
-    : gates_{SwingGate(params), SwingGate(params), SwingGate(params), SwingGate(params)} {}
+    : gates_{SwingGate(params, params.options.swing_onset_early != SwingOnsetEarly::none),
+             SwingGate(params, params.options.swing_onset_early != SwingOnsetEarly::none),
+             SwingGate(params, params.options.swing_onset_early == SwingOnsetEarly::all),
+             SwingGate(params, params.options.swing_onset_early == SwingOnsetEarly::all)} {}
 
 const std::array<bool, 4>& LegSwingGates::update(const std::array<bool, 4>& loaded,
                                                  const std::array<double, 4>& rg_output, double t,

@@ -9,6 +9,11 @@
 //         With swing_onset_gate = unload the crossing only requests the swing: the leg keeps its
 //         stance law until its foot load falls below swing_onset_unload (body weight), and a burst
 //         that ends first (output back below swing_onset_rg) drops the request.
+//         With swing_onset_early (forelimbs | all, for the legs it names) the swing law also
+//         starts when the output, rising (the late extensor phase), is above swing_onset_early_rg
+//         and the foot load is below swing_onset_unload, provided the foot has been loaded since
+//         its last swing (so not during the drop at the start); such a swing ends, as above, only
+//         once the burst has come (output above swing_onset_rg) and gone.
 // Deterministic, no timing of its own: one update per control sample.
 #pragma once
 
@@ -24,7 +29,8 @@ constexpr double kNoTime = std::numeric_limits<double>::infinity();
 
 class SwingGate {
  public:
-  explicit SwingGate(const ControllerParams& params);
+  // early: this leg may start an early swing (options.swing_onset_early names it).
+  explicit SwingGate(const ControllerParams& params, bool early = false);
 
   // One sample at time t [s]: the leg's foot load flag (stance detector), RG output (y_f - y_e)
   // and foot load [body weight] (read only with swing_onset_gate = unload). Returns true when the
@@ -41,10 +47,15 @@ class SwingGate {
   double threshold_;
   double unload_;
   double delay_;
+  bool early_;
+  double early_rg_;
   bool in_swing_ = false;
-  bool requested_ = false;  // the RG asked for a swing that waits for the foot to unload
-  bool above_ = false;      // RG output above the threshold at the previous sample
-  bool started_ = false;    // a first sample was seen (no crossing is counted at the first)
+  bool burst_seen_ = false;  // the current swing has seen the RG output above the threshold
+  double last_rg_ = 0.0;     // RG output at the previous sample (rising or not)
+  bool landed_ = false;      // the foot has been loaded since the last swing (early onset only)
+  bool requested_ = false;   // the RG asked for a swing that waits for the foot to unload
+  bool above_ = false;       // RG output above the threshold at the previous sample
+  bool started_ = false;     // a first sample was seen (no crossing is counted at the first)
 };
 
 // One gate per leg (LF, RF, LH, RH).

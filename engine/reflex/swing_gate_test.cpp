@@ -125,3 +125,59 @@ TEST(SwingGate, WithoutTheGateTheLoadIsNotRead) {
 
 }  // namespace
 }  // namespace felis::reflex
+
+namespace felis::reflex {
+namespace {
+
+ControllerParams early_params(SwingOnsetEarly which) {
+  ControllerParams p = unload_params(0.3, 0.1);
+  p.options.swing_end = SwingEnd::burst;
+  p.options.swing_onset_early = which;
+  p.swing_onset_early_rg = -0.2;
+  return p;
+}
+
+TEST(SwingGate, EarlyOnsetStartsAnUnloadedLegInLateStanceAndRunsThroughTheBurst) {
+  SwingGate gate{early_params(SwingOnsetEarly::all), true};
+  EXPECT_TRUE(gate.update(true, -0.5, kNoTime, 0.3));     // mid-stance, loaded
+  EXPECT_TRUE(gate.update(true, -0.4, kNoTime, 0.05));    // unloaded, but the RG is below -0.2
+  EXPECT_TRUE(gate.update(true, -0.15, kNoTime, 0.3));    // late stance, rising, but loaded
+  EXPECT_FALSE(gate.update(false, -0.1, kNoTime, 0.05));  // rising above -0.2, unloaded: swing
+  EXPECT_FALSE(gate.update(true, 0.1, kNoTime, 0.3));     // lands before the burst: swing law kept
+  EXPECT_FALSE(gate.update(true, 0.5, kNoTime, 0.3));     // the burst
+  EXPECT_TRUE(gate.update(true, 0.2, kNoTime, 0.3));      // burst over (swing_end: burst): stance
+  // Falling back through -0.2 after the burst with the foot in the air starts nothing: the output
+  // is not rising.
+  EXPECT_TRUE(gate.update(false, -0.1, kNoTime, 0.0));
+  EXPECT_TRUE(gate.update(false, -0.3, kNoTime, 0.0));
+}
+
+TEST(SwingGate, EarlyOnsetNeedsAFootThatHasBeenLoadedSinceItsLastSwing) {
+  SwingGate gate{early_params(SwingOnsetEarly::all), true};
+  // The drop at the start: the foot has never been loaded, so no early swing.
+  EXPECT_TRUE(gate.update(false, -0.5, kNoTime, 0.0));
+  EXPECT_TRUE(gate.update(false, -0.1, kNoTime, 0.0));
+  EXPECT_TRUE(gate.update(true, -0.05, kNoTime, 0.3));  // lands
+  EXPECT_FALSE(gate.update(false, 0.0, kNoTime, 0.0));  // unloads while rising: early swing
+}
+
+TEST(SwingGate, EarlyOnsetOnlyForTheLegsTheOptionNames) {
+  ControllerParams p = early_params(SwingOnsetEarly::forelimbs);
+  LegSwingGates gates(p);
+  const std::array<bool, 4> loaded{true, true, true, true};
+  const std::array<double, 4> load{0.0, 0.0, 0.0, 0.0};
+  gates.update(loaded, {-0.5, -0.5, -0.5, -0.5}, kNoTime, load);
+  const auto& law = gates.update(loaded, {-0.1, -0.1, -0.1, -0.1}, kNoTime, load);
+  EXPECT_FALSE(law[0]);  // LF: early swing
+  EXPECT_FALSE(law[1]);  // RF
+  EXPECT_TRUE(law[2]);   // LH keeps its stance law
+  EXPECT_TRUE(law[3]);
+  // none: nobody starts early (the printed gate: the burst is needed).
+  LegSwingGates off(early_params(SwingOnsetEarly::none));
+  off.update(loaded, {-0.5, -0.5, -0.5, -0.5}, kNoTime, load);
+  for (bool stance : off.update(loaded, {-0.1, -0.1, -0.1, -0.1}, kNoTime, load))
+    EXPECT_TRUE(stance);
+}
+
+}  // namespace
+}  // namespace felis::reflex
