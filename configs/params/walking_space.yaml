@@ -6,7 +6,10 @@
 # `start_from` for the start values. Options: the stance stretch from the standing fibre length
 # and the CPG swing gated on unloading (docs/model.md, "Structural options of issue 17"); from
 # stage 3 on, eq 25 read as excitatory, G_SE_L free, and C_EE, lambda_EF/WF/WE widened where
-# stage 2's answer sat on its bound (stages 1 and 2 were made with this file at commit 692af17).
+# stage 2's answer sat on its bound (stages 1 and 2 were made with this file at commit 692af17);
+# from stage 4 on (stage 3 was made at d4f11da), the 10 ms velocity filter and the 0.2 s swing-onset
+# delay that the forefoot diagnosis recommends, the elbow's swing set points widened to +-0.4 and
+# G_EE_Fplus free.
 #
 # Format: under `parameters`, one entry per field of felis::reflex::ControllerParams:
 #   name: {value: V, range: [LO, HI], paper: P}
@@ -80,7 +83,7 @@ parameters:
 
   # --- Support feedback (ours, not in the paper; 0 = the laws as printed; docs/model.md) ---
   G_VA_Fplus: {value: 0.0}      # VA own-force feedback in stance, + G F_VA/F_max (III-B-1 text: "F+")
-  G_EE_Fplus: {value: 0.0}      # EE own-force feedback in stance, + G F_EE/F_max
+  G_EE_Fplus: {value: 0.0, range: [0, 1]}      # EE own-force feedback in stance, + G F_EE/F_max (free from stage 4)
   G_stance_L: {value: 22.416379759814856, range: [5, 100]}      # stance stretch reflex of the knee/elbow/wrist muscles, + G (l_CE/l_opt - 1)
   G_stance_V: {value: 0.9799992478919539, range: [0, 2]}      # s; their velocity reflex, + G v_CE/l_opt
   G_stance_Lp: {value: 23.141968528520962, range: [0, 60]}     # the same stretch reflex for the hip and shoulder muscles
@@ -97,14 +100,16 @@ parameters:
   stance_F_off: {value: 0.02}   # swing when it drops below 2 % of body weight (hysteresis)
   force_delay: {value: 0.0}     # s; no neural delay (the paper names none; Geyer uses 5-20 ms)
   length_delay: {value: 0.0}    # s; no neural delay
+  velocity_filter_tau: {value: 0.01}  # s; from stage 4: a 10 ms low-pass on the fibre-velocity afferents (results/diagnosis/issue17_forefeet)
+  swing_onset_delay: {value: 0.2}     # s; from stage 4: no CPG swing in the first 0.2 s after the drop
   lambda_IP: {value: -0.04870252041427488, range: [-0.2, 0]}
   lambda_BFA: {value: 0.05574007323581391, range: [0, 0.2]}
   lambda_VA: {value: 0.07685669117573107, range: [0, 0.2]}
   lambda_BFP: {value: -0.030279045213917333, range: [-0.2, 0.05]}
   lambda_SF: {value: -0.020000000000000004, range: [-0.2, 0.02]}
   lambda_SE: {value: 0.07058804409770732, range: [-0.05, 0.2]}
-  lambda_EF: {value: -0.12, range: [-0.3, 0]}
-  lambda_EE: {value: 0.10183620134821952, range: [0, 0.2]}
+  lambda_EF: {value: -0.12, range: [-0.4, 0]}
+  lambda_EE: {value: 0.10183620134821952, range: [0, 0.4]}
   lambda_WF: {value: 0.04338092038608149, range: [-0.2, 0.2]}
   lambda_WE: {value: -0.06469638078881261, range: [-0.2, 0.2]}
   lambda_stance_IP: {value: -0.02862968108531635, range: [-0.15, 0.15]}
