@@ -1,9 +1,9 @@
 # The done-when search of issue #6 inside `felis optimize` (it replaces scripts/gait_search.py):
-# CMA-ES on the cost that study4 scored, started from study4's result. Its best.yaml is shipped as
-# configs/params/optimized.yaml:
+# CMA-ES on the cost that study4 scored, started from study4's result. Its best.yaml was shipped as
+# configs/params/optimized.yaml until issue 17's stage 5 replaced it:
 #   felis optimize configs/optimize/gait_port.yaml [--threads N] [--resume]
-# writes results/optimization/gait_port/best.yaml, byte for byte that file (same build and seed,
-# any thread count). Keys and defaults: docs/optimize.md.
+# writes results/optimization/gait_port/best.yaml (same build and seed, any thread count) with the
+# gait files' CPG inputs as of commit bc12bef (they are stage 5's since). Keys: docs/optimize.md.
 name: gait_port
 algorithm: cmaes
 objective: gait

@@ -1,59 +1,58 @@
 scenario: walk
 duration: 60
 mass: 3.9978
-distance: 0.11285364809338358
-mean_speed: 0.10914279312706375
-steady_speed: 0
-fell: true
-t_stop: 1.033999999999997
-fall_reason: body contact
-f_stim: 1138.2516321645467
-f_fall: 1179.32
-f_dis: 2.8871463519066163
-f_osc: 257.05728622113287
-f_phase: 1.5
-F1: 36060.498670296874
-F2: 271.4872401203437
-torso_ax_rms: 0
-torso_ax_range: [0, 0]
-torso_height_mean: 0
+distance: 6.941797708738263
+mean_speed: 0.11569662847897105
+steady_speed: 0.1173268402515752
+fell: false
+t_stop: 60
+f_stim: 72361.46063789507
+f_fall: 0
+f_dis: 3.941797708738263
+f_osc: 8355.673989001245
+f_phase: 0.08613683915833514
+F1: 127197.41481266032
+F2: 16721.34797800249
+torso_ax_rms: 0.9051090544182057
+torso_ax_range: [-1.7526374688204283, 3.199682590038122]
+torso_height_mean: 0.2279572460596343
 reference_height: 0.2366130763713918
 duty_factor:
-  LF: 0
-  RF: 0
-  LH: 0
-  RH: 0
+  LF: 0.9135344827586207
+  RF: 0.9135344827586207
+  LH: 0.7961206896551725
+  RH: 0.7954310344827586
 grf_mean:
-  LF: 0
-  RF: 0
-  LH: 0
-  RH: 0
-stride_frequency: 0
-strides: 0
+  LF: 12.316981181886986
+  RF: 12.345601004675844
+  LH: 6.919183672341687
+  RH: 6.903823476716271
+stride_frequency: 1.047120418848748
+strides: 60
 phase_offset:
-  LF: 0
-  RF: 0
-  RH: 0
+  LF: 0.2926809886870873
+  RF: 0.7932634690423542
+  RH: 0.5001923814288936
 steps: 60000
-survived_fraction: 0.01723333333333328
-cycle: 0
-stride_length: 0
+survived_fraction: 1
+cycle: 0.9549999999994706
+stride_length: 0.11204713244019221
 swing_duration:
-  LF: 0
-  RF: 0
-  LH: 0
-  RH: 0
+  LF: 0.07301724137925059
+  RF: 0.07508620689648982
+  LH: 0.16666666666652383
+  RH: 0.16672131147525868
 foot_clearance:
-  LF: 0
-  RF: 0
-  LH: 0
-  RH: 0
+  LF: 0.003190158560832555
+  RF: 0.003343983943252042
+  LH: 0.01159828793291332
+  RH: 0.011342906096702073
 short_liftoffs:
-  LF: 0
-  RF: 0
-  LH: 0
-  RH: 0
-phase_error_max: 0.5
-cost_of_transport: 0
-speed_fluctuation: 0
-forward_window_fraction: 0
+  LF: 77
+  RF: 60
+  LH: 106
+  RH: 101
+phase_error_max: 0.04326346904235423
+cost_of_transport: 0.8490097780383935
+speed_fluctuation: 0.04763490406129599
+forward_window_fraction: 1
