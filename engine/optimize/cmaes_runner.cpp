@@ -164,21 +164,11 @@ OptimizationResult run_cmaes(const Objective& objective,
                                 ": sum the terms (objective: gait) or use algorithm: nsga2");
   }
   const unsigned first_population = cmaes_population(settings, parameters.size());
-  const RunFiles files(options.out_dir);
-  const bool resuming = options.resume && std::filesystem::exists(files.checkpoint);
-  prepare_run_folder(options.out_dir, files, options.resume);
-
+  SearchRunSetup run(options, settings.threads, parameters, objective);
   const std::string signature =
       run_signature(settings, first_population, parameters, objective, options.signature);
-  const std::vector<std::string> names = parameter_names(parameters);
-  const std::vector<std::string> value_names = optimize::value_names(objective);
-
-  ThreadBatchEvaluator thread_evaluator(settings.threads);
-  BatchEvaluator& evaluator = options.evaluator ? *options.evaluator : thread_evaluator;
-  EvaluationJournal journal(files.journal, parameters.size(), objective.value_count(),
-                            options.resume);
-  std::atomic<unsigned long long> computed{0};
-  ProgressReporter progress(options, files, settings.generations, value_names, 1, computed);
+  ProgressReporter progress(options, run.files, settings.generations, run.value_names, 1,
+                            run.computed);
 
   detail::CandidateCache cache;
   detail::CachedCostProblem udp;
@@ -195,7 +185,7 @@ OptimizationResult run_cmaes(const Objective& objective,
   // Evaluates a batch and keeps the run's best (lowest cost; ties: the earlier candidate).
   auto evaluate = [&](const std::vector<std::vector<double>>& xs) {
     std::vector<Evaluation> values =
-        evaluate_journalled(objective, evaluator, journal, xs, computed);
+        evaluate_journalled(objective, run.evaluator, run.journal, xs, run.computed);
     for (std::size_t i = 0; i < xs.size(); ++i) {
       if (state.best_values.empty() || values[i][0] < state.best_values[0]) {
         state.best_x = xs[i];
@@ -212,20 +202,20 @@ OptimizationResult run_cmaes(const Objective& objective,
     std::vector<std::size_t> rank(values.size());
     for (std::size_t r = 0; r < order.size(); ++r) rank[order[r]] = r;
     write_file_atomically(
-        files.generations / generation_file_name(state.generation),
-        format_population_csv(names, value_names, population.get_x(), values, rank));
+        run.files.generations / generation_file_name(state.generation),
+        format_population_csv(run.names, run.value_names, population.get_x(), values, rank));
     const unsigned long long remaining =
         static_cast<unsigned long long>(settings.generations -
                                         std::min(state.generation, settings.generations)) *
         state.population;
     progress.generation_done(state.generation, state.evaluations, remaining, state.best_values,
                              extra);
-    detail::save_checkpoint(files.checkpoint, kCheckpointMagic, signature, [&](auto& archive) {
+    detail::save_checkpoint(run.files.checkpoint, kCheckpointMagic, signature, [&](auto& archive) {
       archive << state.generation << state.restart << state.population << state.evaluations
               << state.converged << state.best_x << state.best_values << state.population_values
               << algorithm << population;
     });
-    journal.clear();  // every evaluation of this generation is now in the checkpoint
+    run.journal.clear();  // every evaluation of this generation is now in the checkpoint
   };
 
   // A fresh run (or restart) of `lambda` candidates around `centre`: its initial population is
@@ -243,16 +233,16 @@ OptimizationResult run_cmaes(const Objective& objective,
     for (const auto& x : xs) population.push_back(x);  // costs from the cache
   };
 
-  if (resuming) {
-    detail::load_checkpoint(files.checkpoint, kCheckpointMagic, signature, [&](auto& archive) {
+  if (run.resuming) {
+    detail::load_checkpoint(run.files.checkpoint, kCheckpointMagic, signature, [&](auto& archive) {
       archive >> state.generation >> state.restart >> state.population >> state.evaluations >>
           state.converged >> state.best_x >> state.best_values >> state.population_values >>
           algorithm >> population;
     });
     population.get_problem().extract<detail::CachedCostProblem>()->cache = &cache;
     progress.keep_rows_up_to(state.generation);
-    progress.note("resumed from " + files.checkpoint.string() + " after generation " +
-                  std::to_string(state.generation) + " (" + std::to_string(journal.size()) +
+    progress.note("resumed from " + run.files.checkpoint.string() + " after generation " +
+                  std::to_string(state.generation) + " (" + std::to_string(run.journal.size()) +
                   " evaluations of the next one recorded)");
   } else {
     progress.note("starting: CMA-ES, population " + std::to_string(first_population) + ", " +
@@ -260,7 +250,7 @@ OptimizationResult run_cmaes(const Objective& objective,
                   std::to_string(settings.seed) + ", sigma0 " + format_number(settings.sigma0) +
                   ", restarts " + (settings.restarts == CmaesRestarts::ipop ? "ipop" : "none") +
                   ", " + std::to_string(parameters.size()) + " free parameters, " +
-                  evaluator.description());
+                  run.evaluator.description());
     progress.clear_rows();
     std::vector<double> start;
     for (const FreeParameter& p : parameters) start.push_back(p.value);
@@ -318,15 +308,16 @@ OptimizationResult run_cmaes(const Objective& objective,
   result.best_x = state.best_x;
   result.best_values = state.best_values;
   result.generations_done = state.generation;
-  result.evaluations = computed.load();
+  result.evaluations = run.computed.load();
   result.seconds = progress.seconds();
-  write_file_atomically(files.pareto, format_population_csv(names, value_names, {result.best_x},
-                                                            {result.best_values}, {0}));
+  write_file_atomically(run.files.pareto,
+                        format_population_csv(run.names, run.value_names, {result.best_x},
+                                              {result.best_values}, {0}));
   char cost[32];
   std::snprintf(cost, sizeof cost, "%.6g", result.best_values[0]);
-  progress.note("done: best " + value_names[0] + " " + cost + ", " +
+  progress.note("done: best " + run.value_names[0] + " " + cost + ", " +
                 std::to_string(result.evaluations) + " evaluations in " +
-                format_duration(result.seconds) + " -> " + files.pareto.string());
+                format_duration(result.seconds) + " -> " + run.files.pareto.string());
   return result;
 }
 

@@ -230,23 +230,13 @@ OptimizationResult run_nsga2(const Objective& objective,
     throw std::invalid_argument("NSGA-II needs at least two objectives, the objective has " +
                                 std::to_string(objective_count) + ": use algorithm: cmaes");
   }
-  const RunFiles files(options.out_dir);
-  const bool resuming = options.resume && std::filesystem::exists(files.checkpoint);
-  prepare_run_folder(options.out_dir, files, options.resume);
-
+  SearchRunSetup run(options, settings.threads, parameters, objective);
   const std::string signature = run_signature(settings, parameters, objective, options.signature);
-  const std::vector<std::string> names = parameter_names(parameters);
-  const std::vector<std::string> value_names = optimize::value_names(objective);
-
-  ThreadBatchEvaluator thread_evaluator(settings.threads);
-  BatchEvaluator& evaluator = options.evaluator ? *options.evaluator : thread_evaluator;
-  EvaluationJournal journal(files.journal, parameters.size(), objective.value_count(),
-                            options.resume);
-  std::atomic<unsigned long long> computed{0};
   detail::EvaluationStore store;
-  const detail::JournalledThreadBfe batch_evaluator{&evaluator, &journal, &computed, &store};
-  ProgressReporter progress(options, files, settings.generations, value_names, objective_count,
-                            computed);
+  const detail::JournalledThreadBfe batch_evaluator{&run.evaluator, &run.journal, &run.computed,
+                                                    &store};
+  ProgressReporter progress(options, run.files, settings.generations, run.value_names,
+                            objective_count, run.computed);
 
   auto finish_generation = [&](unsigned generation, const pagmo::nsga2& algorithm,
                                const pagmo::population& population) {
@@ -254,9 +244,9 @@ OptimizationResult run_nsga2(const Objective& objective,
     const std::vector<Evaluation> values = population_values(population, store);
     std::vector<std::vector<double>> f;
     for (const auto& fitness : population.get_f()) f.push_back(fitness);
-    write_file_atomically(files.generations / generation_file_name(generation),
-                          format_population_csv(names, value_names, population.get_x(), values,
-                                                nondominated_ranks(f)));
+    write_file_atomically(run.files.generations / generation_file_name(generation),
+                          format_population_csv(run.names, run.value_names, population.get_x(),
+                                                values, nondominated_ranks(f)));
     const unsigned long long done =
         static_cast<unsigned long long>(generation + 1) * settings.population;
     const unsigned long long remaining =
@@ -265,33 +255,33 @@ OptimizationResult run_nsga2(const Objective& objective,
         settings.population;
     progress.generation_done(generation, done, remaining,
                              best_for_progress(values, objective_count));
-    detail::save_checkpoint(files.checkpoint, kCheckpointMagic, signature, [&](auto& archive) {
+    detail::save_checkpoint(run.files.checkpoint, kCheckpointMagic, signature, [&](auto& archive) {
       archive << generation << algorithm << population << store;
     });
-    journal.clear();  // every evaluation of this generation is now in the checkpoint
+    run.journal.clear();  // every evaluation of this generation is now in the checkpoint
   };
 
   pagmo::nsga2 algorithm;
   pagmo::population population;
   unsigned generation = 0;
-  if (resuming) {
-    detail::load_checkpoint(files.checkpoint, kCheckpointMagic, signature, [&](auto& archive) {
+  if (run.resuming) {
+    detail::load_checkpoint(run.files.checkpoint, kCheckpointMagic, signature, [&](auto& archive) {
       archive >> generation >> algorithm >> population >> store;
     });
     population.get_problem().extract<detail::ObjectiveProblem>()->objective = &objective;
     progress.keep_rows_up_to(generation);
-    progress.note("resumed from " + files.checkpoint.string() + " after generation " +
-                  std::to_string(generation) + " (" + std::to_string(journal.size()) +
+    progress.note("resumed from " + run.files.checkpoint.string() + " after generation " +
+                  std::to_string(generation) + " (" + std::to_string(run.journal.size()) +
                   " evaluations of the next one recorded)");
   } else {
     progress.note("starting: NSGA-II, population " + std::to_string(settings.population) + ", " +
                   std::to_string(settings.generations) + " generations, seed " +
                   std::to_string(settings.seed) + ", " + std::to_string(parameters.size()) +
                   " free parameters, " + std::to_string(objective_count) + " objectives, " +
-                  evaluator.description() +
-                  (journal.size() ? ", " + std::to_string(journal.size()) +
-                                        " evaluations recorded before a kill"
-                                  : std::string()));
+                  run.evaluator.description() +
+                  (run.journal.size() ? ", " + std::to_string(run.journal.size()) +
+                                            " evaluations recorded before a kill"
+                                      : std::string()));
     progress.clear_rows();
     detail::ObjectiveProblem udp;
     udp.objective = &objective;
@@ -341,14 +331,14 @@ OptimizationResult run_nsga2(const Objective& objective,
   result.best_x = result.x[result.compromise];
   result.best_values = result.values[result.compromise];
   result.generations_done = generation;
-  result.evaluations = computed.load();
+  result.evaluations = run.computed.load();
   result.seconds = progress.seconds();
-  write_file_atomically(
-      files.pareto, format_population_csv(names, value_names, result.x, result.values, result.rank,
-                                          result.pareto));
+  write_file_atomically(run.files.pareto,
+                        format_population_csv(run.names, run.value_names, result.x, result.values,
+                                              result.rank, result.pareto));
   progress.note("done: " + std::to_string(result.pareto.size()) + " solutions on the front, " +
                 std::to_string(result.evaluations) + " evaluations in " +
-                format_duration(result.seconds) + " -> " + files.pareto.string());
+                format_duration(result.seconds) + " -> " + run.files.pareto.string());
   return result;
 }
 

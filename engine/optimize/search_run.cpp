@@ -83,6 +83,28 @@ void prepare_run_folder(const std::filesystem::path& out_dir, const RunFiles& fi
   if (!resume) remove_previous_run(files);
 }
 
+namespace {
+
+// Whether the run resumes, decided before prepare_run_folder may remove an old checkpoint.
+bool start_run_folder(const RunOptions& options, const RunFiles& files) {
+  const bool resuming = options.resume && std::filesystem::exists(files.checkpoint);
+  prepare_run_folder(options.out_dir, files, options.resume);
+  return resuming;
+}
+
+}  // namespace
+
+SearchRunSetup::SearchRunSetup(const RunOptions& options, unsigned threads,
+                               const std::vector<FreeParameter>& parameters,
+                               const Objective& objective)
+    : files(options.out_dir),
+      resuming(start_run_folder(options, files)),
+      names(parameter_names(parameters)),
+      value_names(optimize::value_names(objective)),
+      thread_evaluator(threads),
+      evaluator(options.evaluator ? *options.evaluator : thread_evaluator),
+      journal(files.journal, parameters.size(), objective.value_count(), options.resume) {}
+
 std::string format_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
   const long total = std::lround(seconds);

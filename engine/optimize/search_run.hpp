@@ -63,6 +63,26 @@ void prepare_run_folder(const std::filesystem::path& out_dir, const RunFiles& fi
 std::vector<std::string> parameter_names(const std::vector<FreeParameter>& parameters);
 /// The objective's objective names, then its measure names (the CSVs' value columns).
 std::vector<std::string> value_names(const Objective& objective);
+
+/// What every search runner sets up the same way, in this order: the run folder (prepared as
+/// prepare_run_folder says), whether a checkpoint is resumed, the CSV column names, the evaluator
+/// (RunOptions::evaluator, or `threads` threads) and the evaluation journal. Not copyable:
+/// `evaluator` may refer to `thread_evaluator`.
+struct SearchRunSetup {
+  SearchRunSetup(const RunOptions& options, unsigned threads,
+                 const std::vector<FreeParameter>& parameters, const Objective& objective);
+  SearchRunSetup(const SearchRunSetup&) = delete;
+  SearchRunSetup& operator=(const SearchRunSetup&) = delete;
+
+  const RunFiles files;
+  const bool resuming;                         ///< options.resume and a checkpoint exists
+  const std::vector<std::string> names;        ///< parameter_names(parameters)
+  const std::vector<std::string> value_names;  ///< value_names(objective)
+  ThreadBatchEvaluator thread_evaluator;
+  BatchEvaluator& evaluator;
+  EvaluationJournal journal;
+  std::atomic<unsigned long long> computed{0};  ///< objective calls made by this process
+};
 /// "objective <name>" and "measure <name>" lines, for a run signature.
 std::string objective_signature(const Objective& objective);
 
