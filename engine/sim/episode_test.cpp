@@ -5,19 +5,13 @@
 #include <cmath>
 #include <numeric>
 
-#include "engine/body/test_model.hpp"
 #include "engine/sim/posture_controller.hpp"
+#include "engine/sim/test_episode.hpp"
 
 namespace felis::sim {
 namespace {
 
-EpisodeSpec standing_spec(double duration) {
-  EpisodeSpec spec;
-  spec.model = body::testing::test_cat();
-  spec.world.drop_height = 0.02;
-  spec.duration = duration;
-  return spec;
-}
+using testing::standing_spec;
 
 TEST(Episode, PostureCatDroppedFrom2cmComesToRestOnItsFeet) {
   const EpisodeSpec spec = standing_spec(3.0);
