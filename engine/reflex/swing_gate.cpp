@@ -9,6 +9,7 @@ SwingGate::SwingGate(const ControllerParams& params, bool early)
       threshold_(params.swing_onset_rg),
       unload_(params.swing_onset_unload),
       delay_(params.swing_onset_delay),
+      unload_timeout_(params.swing_onset_unload_timeout),
       early_(early),
       early_rg_(params.swing_onset_early_rg) {}
 
@@ -22,11 +23,17 @@ bool SwingGate::update(bool loaded, double rg_output, double t, double load) {
     if (onset_gate_ == SwingOnsetGate::none) {
       in_swing_ = true;
       burst_seen_ = true;
-    } else
+    } else {
       requested_ = true;
+      requested_at_ = t;
+    }
   }
   if (requested_ && !above) requested_ = false;  // the burst ended with the foot still loaded
-  if (requested_ && load < unload_) {            // the other legs took the weight
+  // The other legs took the weight, or (with a timeout) the leg has waited long enough: the swing
+  // starts on a loaded foot rather than not at all, so a leg whose load never moves away (a fast
+  // walk's forelimb) cannot stand through its burst.
+  const bool waited_out = unload_timeout_ > 0.0 && t - requested_at_ >= unload_timeout_;
+  if (requested_ && (load < unload_ || waited_out)) {
     in_swing_ = true;
     requested_ = false;
   }
@@ -56,6 +63,7 @@ void SwingGate::reset() {
   landed_ = false;
   last_rg_ = 0.0;
   requested_ = false;
+  requested_at_ = 0.0;
   above_ = false;
   started_ = false;
 }

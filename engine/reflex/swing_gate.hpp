@@ -8,7 +8,9 @@
 //         swing_onset_rg: the swing law runs for the flexor burst only.
 //         With swing_onset_gate = unload the crossing only requests the swing: the leg keeps its
 //         stance law until its foot load falls below swing_onset_unload (body weight), and a burst
-//         that ends first (output back below swing_onset_rg) drops the request.
+//         that ends first (output back below swing_onset_rg) drops the request. With
+//         swing_onset_unload_timeout > 0 a request that has waited that long starts the swing on
+//         the loaded foot.
 //         With swing_onset_early (forelimbs | all, for the legs it names) the swing law also
 //         starts when the output, rising (the late extensor phase), is above swing_onset_early_rg
 //         and the foot load is below swing_onset_unload, provided the foot has been loaded since
@@ -47,15 +49,17 @@ class SwingGate {
   double threshold_;
   double unload_;
   double delay_;
+  double unload_timeout_;  // s, 0 = wait for the unload until the burst ends
   bool early_;
   double early_rg_;
   bool in_swing_ = false;
-  bool burst_seen_ = false;  // the current swing has seen the RG output above the threshold
-  double last_rg_ = 0.0;     // RG output at the previous sample (rising or not)
-  bool landed_ = false;      // the foot has been loaded since the last swing (early onset only)
-  bool requested_ = false;   // the RG asked for a swing that waits for the foot to unload
-  bool above_ = false;       // RG output above the threshold at the previous sample
-  bool started_ = false;     // a first sample was seen (no crossing is counted at the first)
+  bool burst_seen_ = false;    // the current swing has seen the RG output above the threshold
+  double last_rg_ = 0.0;       // RG output at the previous sample (rising or not)
+  bool landed_ = false;        // the foot has been loaded since the last swing (early onset only)
+  bool requested_ = false;     // the RG asked for a swing that waits for the foot to unload
+  double requested_at_ = 0.0;  // s, when it asked
+  bool above_ = false;         // RG output above the threshold at the previous sample
+  bool started_ = false;       // a first sample was seen (no crossing is counted at the first)
 };
 
 // One gate per leg (LF, RF, LH, RH).

@@ -117,6 +117,22 @@ TEST(SwingGate, UnloadGateDropsABurstThatEndsOnALoadedFoot) {
   EXPECT_FALSE(gate.update(true, 0.35, kNoTime, 0.0));  // the next burst, foot unloaded: at once
 }
 
+TEST(SwingGate, UnloadTimeoutStartsTheSwingOnALoadedFootAfterTheWait) {
+  ControllerParams p = unload_params(0.3, 0.1);
+  p.swing_onset_unload_timeout = 0.05;
+  SwingGate gate{p};
+  EXPECT_TRUE(gate.update(true, 0.0, 1.00, 0.5));
+  EXPECT_TRUE(gate.update(true, 0.4, 1.01, 0.5));    // requested at 1.01 s, loaded
+  EXPECT_TRUE(gate.update(true, 0.5, 1.05, 0.5));    // 40 ms: still waiting
+  EXPECT_FALSE(gate.update(true, 0.5, 1.07, 0.5));   // 60 ms: swing law, load or not
+  EXPECT_FALSE(gate.update(false, 0.4, 1.10, 0.0));  // in the air
+  EXPECT_TRUE(gate.update(true, 0.1, 1.20, 0.3));    // touch-down after the burst
+  // The next request waits from its own crossing, not from the first.
+  EXPECT_TRUE(gate.update(true, 0.4, 2.00, 0.5));
+  EXPECT_TRUE(gate.update(true, 0.5, 2.04, 0.5));
+  EXPECT_FALSE(gate.update(true, 0.5, 2.06, 0.5));
+}
+
 TEST(SwingGate, WithoutTheGateTheLoadIsNotRead) {
   SwingGate gate{cpg_params(0.3)};
   EXPECT_TRUE(gate.update(true, 0.0, kNoTime, 0.9));
