@@ -117,6 +117,8 @@ parameters:
   lambda_stance_EE: {value: 0.0}     # l_opt
   lambda_stance_WF: {value: 0.0}     # l_opt
   lambda_stance_WE: {value: 0.0}     # l_opt
+  stance_sweep_H: {value: 0.0}       # l_opt; IP/BFA stance set points move by this through the RG extensor phase (0 = off)
+  stance_sweep_F: {value: 0.0}       # l_opt; SF/SE stance set points, the same
   G_swing_L: {value: 0.0}       # swing laws: stretch reflex of every muscle, + G (l_CE/l_opt - 1)
   G_swing_V: {value: 0.0}       # s; swing laws: velocity reflex, + G v_CE/l_opt
   lambda_IP: {value: 0.0}       # l_opt; swing set-point shift per unit Y (options.swing_posture: shifted)

@@ -62,8 +62,11 @@ std::array<double, 6> forelimb_stance_stimulation(const ForelimbInputs& in,
   // Support feedback (ours, 0 = printed): EE's own F+, vestibular and postural reflexes.
   s[fore::EE] += p.G_EE_Fplus * in.own_force[fore::EE] + vestibular_feedback(in, p) +
                  p.G_RG_EE * in.rg_extensor;
-  const std::array<double, 6> lambda{p.lambda_stance_SF, p.lambda_stance_SE, p.lambda_stance_EF,
-                                     p.lambda_stance_EE, p.lambda_stance_WF, p.lambda_stance_WE};
+  // Stance sweep (ours, 0 = off): the shoulder's set point moves back through the extensor phase.
+  const double sweep = p.stance_sweep_F * (in.stance_progress - 0.5);
+  const std::array<double, 6> lambda{p.lambda_stance_SF + sweep, p.lambda_stance_SE - sweep,
+                                     p.lambda_stance_EF,         p.lambda_stance_EE,
+                                     p.lambda_stance_WF,         p.lambda_stance_WE};
   for (int m = 0; m < 6; ++m) {
     const bool proximal = m == fore::SF || m == fore::SE;
     s[m] += stance_posture_feedback(in.fibre_length[m], in.optimal_length[m], in.fibre_velocity[m],

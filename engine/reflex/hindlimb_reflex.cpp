@@ -51,8 +51,10 @@ std::array<double, 4> hindlimb_stance_stimulation(const HindlimbInputs& in,
   // reflexes.
   s[hind::VA] += p.G_VA_Fplus * in.own_force[hind::VA] + vestibular_feedback(in, p) +
                  p.G_RG_VA * in.rg_extensor;
-  const std::array<double, 4> lambda{p.lambda_stance_IP, p.lambda_stance_BFA, p.lambda_stance_BFP,
-                                     p.lambda_stance_VA};
+  // Stance sweep (ours, 0 = off): the hip's set point moves back through the extensor phase.
+  const double sweep = p.stance_sweep_H * (in.stance_progress - 0.5);
+  const std::array<double, 4> lambda{p.lambda_stance_IP + sweep, p.lambda_stance_BFA - sweep,
+                                     p.lambda_stance_BFP, p.lambda_stance_VA};
   for (int m = 0; m < 4; ++m) {
     const bool proximal = m == hind::IP || m == hind::BFA;
     s[m] += stance_posture_feedback(in.fibre_length[m], in.optimal_length[m], in.fibre_velocity[m],

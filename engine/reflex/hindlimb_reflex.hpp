@@ -20,10 +20,11 @@ struct HindlimbInputs {
   std::array<double, 4> own_force{};        // [F_max] F_m / F_max,m (support feedback)
   std::array<double, 4> fibre_velocity{};   // [m/s] v_CE, + lengthening (support feedback)
   std::array<double, 2> Y{};                // [0, 1] this leg's PF_1, PF_2 outputs
-  double rg_extensor = 0.0;     // [-] max(0, -rg_output): the RG in its extensor phase (G_RG_VA)
-  double side_drop = 0.0;       // [rad] torso roll that lowers this leg's side (vestibular reflex)
-  double girdle_drop = 0.0;     // [rad] torso pitch that lowers this leg's girdle
-  double side_drop_rate = 0.0;  // [rad/s] d/dt side_drop
+  double rg_extensor = 0.0;      // [-] max(0, -rg_output): the RG in its extensor phase (G_RG_VA)
+  double stance_progress = 0.5;  // [0, 1] through the RG extensor phase (stance sweep)
+  double side_drop = 0.0;        // [rad] torso roll that lowers this leg's side (vestibular reflex)
+  double girdle_drop = 0.0;      // [rad] torso pitch that lowers this leg's girdle
+  double side_drop_rate = 0.0;   // [rad/s] d/dt side_drop
   double girdle_drop_rate = 0.0;  // [rad/s] d/dt girdle_drop
 };
 

@@ -97,6 +97,44 @@ TEST(SupportFeedback, StanceSetPointShiftMovesWhereTheReflexIsSilent) {
   for (int m = 0; m < 4; ++m) EXPECT_EQ(swing[m], swing_unshifted[m]);
 }
 
+TEST(SupportFeedback, StanceSweepMovesTheHipSetPointBackThroughTheExtensorPhase) {
+  ControllerParams p = quiet_params();
+  p.G_stance_Lp = 4.0;          // proximal: IP, BFA
+  p.lambda_stance_IP = 0.05;    // IP at 1.05 l_opt: silent without the sweep
+  p.lambda_stance_BFA = -0.05;  // BFA at 0.95 l_opt: silent without the sweep
+  p.stance_sweep_H = 0.1;       // +-0.05 l_opt at the ends of the extensor phase
+  HindlimbInputs in = hind_inputs();
+  in.stance_progress = 0.5;  // the middle: the set points as written
+  auto s = hindlimb_stance_stimulation(in, p);
+  EXPECT_NEAR(s[hind::IP], 0.1, kTol);
+  EXPECT_NEAR(s[hind::BFA], 0.1, kTol);
+  in.stance_progress = 0.0;  // touch-down: IP's set point 0.05 shorter, BFA's 0.05 longer
+  s = hindlimb_stance_stimulation(in, p);
+  EXPECT_NEAR(s[hind::IP], 0.1 + 4 * 0.05, kTol);
+  EXPECT_NEAR(s[hind::BFA], kMinStimulation, kTol);  // 0.1 - 4 * 0.05 < 0.01
+  in.stance_progress = 1.0;  // lift-off: the retractor BFA pulls, IP lets go
+  s = hindlimb_stance_stimulation(in, p);
+  EXPECT_NEAR(s[hind::IP], kMinStimulation, kTol);
+  EXPECT_NEAR(s[hind::BFA], 0.1 + 4 * 0.05, kTol);
+  // The knee muscles do not sweep.
+  EXPECT_NEAR(s[hind::VA], 0.1, kTol);
+  EXPECT_NEAR(s[hind::BFP], 0.1, kTol);
+}
+
+TEST(SupportFeedback, StanceSweepMovesTheShoulderSetPoint) {
+  ControllerParams p = quiet_params();
+  p.G_stance_Lp = 4.0;
+  p.stance_sweep_F = 0.1;
+  ForelimbInputs in;
+  in.fibre_length.fill(0.03);
+  in.optimal_length.fill(0.03);
+  in.stance_progress = 1.0;  // SF's set point 0.05 longer (silent), SE's 0.05 shorter
+  const auto s = forelimb_stance_stimulation(in, p);
+  EXPECT_NEAR(s[fore::SF], kMinStimulation, kTol);
+  EXPECT_NEAR(s[fore::SE], 0.1 + 4 * 0.05, kTol);
+  EXPECT_NEAR(s[fore::EE], 0.1, kTol);
+}
+
 TEST(SupportFeedback, ForelimbStanceSetPointShiftPerMuscle) {
   ControllerParams p = quiet_params();
   p.G_stance_L = 10.0;

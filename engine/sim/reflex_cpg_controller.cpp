@@ -36,6 +36,7 @@ void ReflexCpgController::reset_controller(const body::Sensors&) {
   reflex_.reset();  // rebuilt, with fresh delay lines, at the first step
   stance_.reset();
   swing_gates_.reset();
+  extensor_clock_.reset();
   have_attitude_ = false;
 }
 
@@ -52,6 +53,7 @@ void ReflexCpgController::compute_stimulations(const body::Sensors& sensors, dou
   std::array<double, 4> load{};  // [body weight], for swing_onset_gate = unload
   for (int leg = 0; leg < 4; ++leg) load[leg] = sensors.foot_force[leg] / spec_.body_weight;
   inputs_.stance = swing_gates_.update(stance, rhythm_.outputs(), sensors.time, load);
+  inputs_.stance_progress = extensor_clock_.update(sensors.time, rhythm_.outputs());
   inputs_.ground_force = sensors.foot_force;
   // Rates by difference of successive samples (0 at the first one).
   inputs_.torso_roll_rate = have_attitude_ ? (sensors.torso_roll - inputs_.torso_roll) / dt : 0.0;

@@ -1,0 +1,39 @@
+// How far each leg's rhythm generator is through its extensor (stance) phase, in [0, 1]: the
+// stance sweep's clock (stance_sweep_H, stance_sweep_F; docs/model.md "Stance sweep").
+//
+// The extensor phase runs from the RG output's downward zero crossing (y_f - y_e falls through 0)
+// to its upward one. Progress is the time since the downward crossing divided by the length of the
+// leg's previous complete extensor phase, clamped to [0, 1]; it stays at 1 through the flexor
+// phase. Normalising by the previous phase (as the PF neurons normalise by the previous burst)
+// makes the clock follow the CPG input: a longer period or stance fraction stretches it, with
+// nothing else to configure. Until a leg has timed one whole extensor phase its progress is 0.5
+// (the middle: no sweep).
+// Deterministic, no timing of its own: one update per control sample.
+#pragma once
+
+#include <array>
+
+#include "engine/reflex/muscle_layout.hpp"
+
+namespace felis::reflex {
+
+class ExtensorPhaseClock {
+ public:
+  // One sample at time t [s] with each leg's RG output (y_f - y_e).
+  const std::array<double, kNumLegs>& update(double t, const std::array<double, kNumLegs>& rg);
+  const std::array<double, kNumLegs>& progress() const { return progress_; }
+  void reset();
+
+ private:
+  struct Leg {
+    bool seen = false;         // a first sample was seen
+    bool extensor = false;     // the RG is in its extensor phase (output <= 0)
+    double started = 0.0;      // s, the current extensor phase's downward crossing
+    bool timing = false;       // the current extensor phase began at a crossing we saw
+    double last_length = 0.0;  // s, the previous complete extensor phase (0 = none yet)
+  };
+  std::array<Leg, kNumLegs> legs_{};
+  std::array<double, kNumLegs> progress_{0.5, 0.5, 0.5, 0.5};
+};
+
+}  // namespace felis::reflex

@@ -1,0 +1,57 @@
+#include "engine/reflex/extensor_phase_clock.hpp"
+
+#include <gtest/gtest.h>
+
+namespace felis::reflex {
+namespace {
+
+std::array<double, kNumLegs> all(double rg) { return {rg, rg, rg, rg}; }
+
+TEST(ExtensorPhaseClock, MiddleUntilOneWholeExtensorPhaseIsTimed) {
+  ExtensorPhaseClock clock;
+  EXPECT_DOUBLE_EQ(clock.update(0.0, all(-0.5))[0], 0.5);  // started inside a phase: not timed
+  EXPECT_DOUBLE_EQ(clock.update(0.1, all(0.4))[0], 0.5);   // flexor phase
+  EXPECT_DOUBLE_EQ(clock.update(0.2, all(-0.1))[0], 0.5);  // extensor phase begins at 0.2 s
+  EXPECT_DOUBLE_EQ(clock.update(0.5, all(-0.6))[0], 0.5);  // still no length known
+  EXPECT_DOUBLE_EQ(clock.update(0.6, all(0.2))[0], 1.0);   // ends at 0.6 s: 0.4 s long
+}
+
+TEST(ExtensorPhaseClock, ProgressIsTimeOverThePreviousExtensorPhase) {
+  ExtensorPhaseClock clock;
+  clock.update(0.0, all(0.3));
+  clock.update(1.0, all(-0.2));  // extensor phase 1.0 - 1.6 s: 0.6 s
+  clock.update(1.6, all(0.3));
+  EXPECT_DOUBLE_EQ(clock.update(2.0, all(-0.2))[0], 0.0);  // the next one begins
+  EXPECT_NEAR(clock.update(2.15, all(-0.5))[0], 0.25, 1e-12);
+  EXPECT_NEAR(clock.update(2.3, all(-0.5))[0], 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(clock.update(2.7, all(-0.1))[0], 1.0);  // longer than the last: held at 1
+  EXPECT_DOUBLE_EQ(clock.update(2.8, all(0.1))[0], 1.0);   // flexor phase: 1
+  // The 0.8 s phase just timed is the new reference.
+  clock.update(3.0, all(-0.1));
+  EXPECT_NEAR(clock.update(3.2, all(-0.4))[0], 0.25, 1e-12);
+}
+
+TEST(ExtensorPhaseClock, LegsAreIndependent) {
+  ExtensorPhaseClock clock;
+  clock.update(0.0, {0.1, -0.1, 0.1, 0.1});
+  clock.update(0.5, {-0.1, 0.1, 0.1, 0.1});  // LF enters its extensor phase, RF leaves its own
+  clock.update(1.0, {0.1, 0.1, 0.1, 0.1});   // LF's phase: 0.5 s
+  const auto& p = clock.update(1.25, {-0.1, -0.1, 0.1, 0.1});
+  EXPECT_NEAR(p[0], 0.0, 1e-12);  // LF just began again
+  EXPECT_DOUBLE_EQ(p[1], 0.5);    // RF was never timed from its start
+  clock.update(1.5, {-0.1, -0.1, 0.1, 0.1});
+  EXPECT_NEAR(clock.progress()[0], 0.5, 1e-12);
+}
+
+TEST(ExtensorPhaseClock, ResetForgetsTheTimedLength) {
+  ExtensorPhaseClock clock;
+  clock.update(0.0, all(0.1));
+  clock.update(0.1, all(-0.1));
+  clock.update(0.5, all(0.1));
+  clock.reset();
+  clock.update(1.0, all(0.1));
+  EXPECT_DOUBLE_EQ(clock.update(1.1, all(-0.1))[0], 0.5);
+}
+
+}  // namespace
+}  // namespace felis::reflex
