@@ -177,3 +177,5 @@ options:
   stretch_reference: optimal             # eqs 8, 9, 16, 17: stance stretch from l_opt, or from the standing fibre length (optimal | standing)
   swing_onset_gate: none                 # swing_onset: cpg: the RG crossing alone, or also the foot unloaded below swing_onset_unload (none | unload)
   swing_onset_early: none                # swing_onset: cpg: an unloaded leg may also swing in its late extensor phase (none | forelimbs | all)
+  pf_onset: rg                           # PF bursts from the RG flexor burst, or from the leg's swing law onset (rg | swing_law)
+  forelimb_force_A: contralateral        # forelimb F^A (eqs 16-18, 20): the other forelimb's load, or the leg's own (contralateral | own)

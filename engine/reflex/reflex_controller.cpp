@@ -23,10 +23,11 @@ template <class LimbInputs>
 void fill_limb_inputs(LimbInputs& in, int leg, const std::array<double, kNumLegs>& force,
                       const std::array<double, kNumMuscles>& length,
                       const std::array<double, kNumMuscles>& own_force,
-                      const std::array<double, kNumMuscles>& velocity, const ReflexInputs& inputs) {
+                      const std::array<double, kNumMuscles>& velocity, const ReflexInputs& inputs,
+                      bool own_force_A = false) {
   const NeighbourLegs other = neighbour_legs(leg);
   in.F_leg = force[leg];
-  in.F_A = force[other.A];
+  in.F_A = own_force_A ? force[leg] : force[other.A];
   in.F_B = force[other.B];
   in.F_C = force[other.C];
   const int first = first_muscle(leg);
@@ -105,7 +106,9 @@ std::array<double, kNumMuscles> ReflexController::step(const ReflexInputs& input
     const int first = first_muscle(leg);
     if (is_forelimb(leg)) {
       ForelimbInputs in;
-      fill_limb_inputs(in, leg, force, length, own_force, velocity, inputs);
+      // options.forelimb_force_A = own: the forelimb's F^A is its own load.
+      fill_limb_inputs(in, leg, force, length, own_force, velocity, inputs,
+                       params_.options.forelimb_force_A == ForelimbForceA::own);
       const auto s = inputs.stance[leg] ? forelimb_stance_stimulation(in, params_)
                                         : forelimb_swing_stimulation(in, params_);
       for (int m = 0; m < kForelimbMuscles; ++m) stimulation[first + m] = s[m];

@@ -49,6 +49,18 @@ TEST(ReflexController, RoutesOtherLegsForcesIntoEachLaw) {
   EXPECT_NEAR(s[flat_muscle_index(kRF, fore::WF)], 0.2558, kTol);
 }
 
+TEST(ReflexController, OwnForceAMakesTheForelimbReadItsOwnLoad) {
+  ControllerParams p = simple_params();
+  p.options.forelimb_force_A = ForelimbForceA::own;
+  ReflexController reflex(p, kWeight, 0.001);
+  const auto s = reflex.step(rest_inputs());
+  // Eq 20 with F^A = the leg's own load: LF 0.05 + 1 * 0.2 = 0.25, RF 0.05 + 1 * 0.1 = 0.15
+  EXPECT_NEAR(s[flat_muscle_index(kLF, fore::WE)], 0.25, kTol);
+  EXPECT_NEAR(s[flat_muscle_index(kRF, fore::WE)], 0.15, kTol);
+  // The hindlimbs keep the contralateral hind leg as A (eq 11 as in the test above).
+  EXPECT_NEAR(s[flat_muscle_index(kLH, hind::VA)], 0.21, kTol);
+}
+
 TEST(ReflexController, StanceFlagSelectsTheLaw) {
   ReflexController reflex(simple_params(), kWeight, 0.001);
   ReflexInputs in = rest_inputs();

@@ -1,5 +1,7 @@
 #include "engine/reflex/swing_gate.hpp"
 
+#include <algorithm>
+
 namespace felis::reflex {
 
 SwingGate::SwingGate(const ControllerParams& params, bool early)
@@ -80,6 +82,16 @@ const std::array<bool, 4>& LegSwingGates::update(const std::array<bool, 4>& load
   for (int leg = 0; leg < 4; ++leg)
     stance_law_[leg] = gates_[leg].update(loaded[leg], rg_output[leg], t, load[leg]);
   return stance_law_;
+}
+
+std::array<double, 4> pattern_formation_drive(const std::array<double, 4>& rg_output,
+                                              const std::array<bool, 4>& stance_law,
+                                              PfOnset onset) {
+  std::array<double, 4> drive = rg_output;
+  if (onset == PfOnset::swing_law)
+    for (int leg = 0; leg < 4; ++leg)
+      if (stance_law[leg]) drive[leg] = std::min(drive[leg], 0.0);
+  return drive;
 }
 
 void LegSwingGates::reset() {

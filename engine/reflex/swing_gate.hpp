@@ -62,6 +62,12 @@ class SwingGate {
   bool started_ = false;       // a first sample was seen (no crossing is counted at the first)
 };
 
+// What each leg's pattern-formation neurons see as their RG input (options.pf_onset): the RG
+// output itself (rg), or, with swing_law, the output only while the leg runs its swing law and at
+// most 0 otherwise (a silent PF layer: eq 4's input stays below threshold and no burst begins).
+std::array<double, 4> pattern_formation_drive(const std::array<double, 4>& rg_output,
+                                              const std::array<bool, 4>& stance_law, PfOnset onset);
+
 // One gate per leg (LF, RF, LH, RH).
 class LegSwingGates {
  public:

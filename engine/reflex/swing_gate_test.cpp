@@ -197,3 +197,20 @@ TEST(SwingGate, EarlyOnsetOnlyForTheLegsTheOptionNames) {
 
 }  // namespace
 }  // namespace felis::reflex
+
+namespace felis::reflex {
+namespace {
+
+TEST(PatternFormationDrive, SwingLawOnsetSilencesTheLegsStillInTheirStanceLaw) {
+  const std::array<double, 4> rg{0.4, 0.4, -0.3, 0.2};
+  const std::array<bool, 4> stance{true, false, true, true};  // RF swings; LF waits to unload
+  EXPECT_EQ(pattern_formation_drive(rg, stance, PfOnset::rg), rg);
+  const auto gated = pattern_formation_drive(rg, stance, PfOnset::swing_law);
+  EXPECT_EQ(gated[0], 0.0);   // in its burst but still in the stance law: silent
+  EXPECT_EQ(gated[1], 0.4);   // swing law: the RG output
+  EXPECT_EQ(gated[2], -0.3);  // extensor phase: unchanged (already below 0)
+  EXPECT_EQ(gated[3], 0.0);
+}
+
+}  // namespace
+}  // namespace felis::reflex

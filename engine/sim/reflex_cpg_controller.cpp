@@ -48,11 +48,12 @@ void ReflexCpgController::compute_stimulations(const body::Sensors& sensors, dou
   std::array<double, 4> contact{};
   for (int leg = 0; leg < 4; ++leg) contact[leg] = stance[leg] ? 1.0 : 0.0;
   rhythm_.step(dt, contact);
-  pattern_.step(dt, rhythm_.outputs());
 
   std::array<double, 4> load{};  // [body weight], for swing_onset_gate = unload
   for (int leg = 0; leg < 4; ++leg) load[leg] = sensors.foot_force[leg] / spec_.body_weight;
   inputs_.stance = swing_gates_.update(stance, rhythm_.outputs(), sensors.time, load);
+  pattern_.step(dt, reflex::pattern_formation_drive(rhythm_.outputs(), inputs_.stance,
+                                                    spec_.reflex.options.pf_onset));
   inputs_.stance_progress = extensor_clock_.update(sensors.time, rhythm_.outputs());
   inputs_.ground_force = sensors.foot_force;
   // Rates by difference of successive samples (0 at the first one).
