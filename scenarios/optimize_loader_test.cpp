@@ -205,3 +205,37 @@ TEST(LoadOptimizeSpec, GaitSearchMistakesAreRefusedAtTheirPlace) {
 
 }  // namespace
 }  // namespace felis::scenarios
+
+namespace felis::scenarios {
+namespace {
+
+// The files of a scenario with free keys are read once: a search whose files change while it
+// runs keeps evaluating what it started with (the candidates' results would otherwise change).
+TEST(LoadOptimizeSpec, ScenarioFilesEditedDuringTheSearchChangeNothing) {
+  const std::string configs = kConfigs.string();
+  const fs::path walk = write_config("edited_walk.yaml", "base: " + configs +
+                                                             "/walk.yaml\n"
+                                                             "name: walk\n"
+                                                             "terrain: {friction: 0.8}\n");
+  const fs::path file =
+      write_config("edited.yaml",
+                   "name: edited\nalgorithm: cmaes\nobjective: gait\npopulation: 8\n"
+                   "generations: 2\nseed: 3\nduration: 0.3\nscenarios: [" +
+                       walk.string() + "]\nparameters: " + configs +
+                       "/params/optimized.yaml\n"
+                       "free: {walk.controller.cpg.period: [0.8, 1.3]}\n"
+                       "terms:\n  - {measure: survival}\n");
+  const OptimizeSpec spec = load_optimize_spec(file);
+  std::vector<double> x;
+  for (const auto& p : spec.free_parameters) x.push_back(p.value);
+  EXPECT_DOUBLE_EQ(spec.instances->instance(0, 0, x).episode.world.friction, 0.8);
+  write_config("edited_walk.yaml",
+               "base: " + configs + "/walk.yaml\nname: walk\nterrain: {friction: 0.5}\n");
+  EXPECT_DOUBLE_EQ(spec.instances->instance(0, 0, x).episode.world.friction, 0.8);
+  // The free key still applies (it is an override of the recorded text).
+  x.back() = 1.2;
+  EXPECT_DOUBLE_EQ(spec.instances->instance(0, 0, x).controller.cpg.period, 1.2);
+}
+
+}  // namespace
+}  // namespace felis::scenarios

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "engine/optimize/output_files.hpp"
+#include "scenarios/config/file_snapshot.hpp"
 #include "scenarios/scenario_loader.hpp"
 
 namespace felis::scenarios {
@@ -46,6 +47,12 @@ ScenarioInstances::ScenarioInstances(std::vector<std::filesystem::path> files,
     names_.push_back(per_variant.front().name);
     loaded_.push_back(std::move(per_variant));
   }
+  // The files that instance() loads again for the scenarios with free keys, as they are now: a
+  // file edited during the search then changes nothing (file_snapshot.hpp).
+  config::FileSnapshotScope record(snapshot_, /*record=*/true);
+  for (std::size_t s = 0; s < files_.size(); ++s)
+    if (has_free_keys_[s])
+      for (const std::vector<std::string>& variant : variants_) load_scenario(files_[s], variant);
 }
 
 std::vector<std::string> ScenarioInstances::free_key_overrides(std::size_t scenario,
@@ -69,6 +76,7 @@ ScenarioSpec ScenarioInstances::instance(std::size_t scenario, std::size_t varia
     // The free keys first, then the variant: a variant's start condition wins over a free key.
     std::vector<std::string> overrides = free_key_overrides(scenario, x);
     overrides.insert(overrides.end(), variants_[variant].begin(), variants_[variant].end());
+    const config::FileSnapshotScope replay(snapshot_);
     spec = prepare_for_optimisation(load_scenario(files_[scenario], overrides), duration_,
                                     parameters_);
   } else {

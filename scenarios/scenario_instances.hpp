@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/config/file_snapshot.hpp"
 #include "scenarios/parameter_file.hpp"
 #include "scenarios/scenario_spec.hpp"
 
@@ -59,6 +60,9 @@ class ScenarioInstances {
   std::vector<std::string> names_;
   std::vector<std::vector<ScenarioSpec>> loaded_;  // [scenario][variant], without free keys
   std::vector<bool> has_free_keys_;
+  // The scenario, model and parameter files of the scenarios with free keys, as read at
+  // construction: instance() reloads them from here, not from disk.
+  config::FileSnapshot snapshot_;
 };
 
 }  // namespace felis::scenarios

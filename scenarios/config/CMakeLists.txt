@@ -11,6 +11,7 @@ felis_library(felis_config
     map_reader.cpp
     overrides.cpp
     text_check.cpp
+    file_snapshot.cpp
   DEPS felis_common yaml-cpp)
 
 felis_test(felis_config_test
@@ -23,4 +24,5 @@ felis_test(felis_config_test
     map_reader_test.cpp
     overrides_test.cpp
     text_check_test.cpp
+    file_snapshot_test.cpp
   DEPS felis_config)

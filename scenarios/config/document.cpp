@@ -7,6 +7,7 @@
 
 #include "scenarios/config/base_file.hpp"
 #include "scenarios/config/document_state.hpp"
+#include "scenarios/config/file_snapshot.hpp"
 #include "scenarios/config/text_check.hpp"
 #include "scenarios/config/yaml_syntax_error.hpp"
 
@@ -50,6 +51,9 @@ namespace detail {
 std::shared_ptr<DocumentState> load_document_state(
     const std::filesystem::path& file, const std::vector<std::filesystem::path>& chain) {
   const std::string name = file.string();
+  // A snapshot scope on this thread (file_snapshot.hpp) serves the text it recorded.
+  if (const std::string* recorded = snapshot_text(file))
+    return parse_document_state(*recorded, name, chain);
   std::error_code error;
   if (!std::filesystem::exists(file, error)) {
     throw ConfigError(name, 0, 0, "file not found: " + name);
@@ -61,6 +65,7 @@ std::shared_ptr<DocumentState> load_document_state(
   if (!stream) throw ConfigError(name, 0, 0, "cannot read file: " + name);
   std::ostringstream text;
   text << stream.rdbuf();
+  snapshot_store(file, text.str());
   return parse_document_state(text.str(), name, chain);
 }
 
