@@ -117,6 +117,7 @@ parameters:
   lambda_stance_EE: {value: 0.0}     # l_opt
   lambda_stance_WF: {value: 0.0}     # l_opt
   lambda_stance_WE: {value: 0.0}     # l_opt
+  forelimb_own_load_A: {value: 0.0}  # 0 = the other forelimb's load (as the option's contralateral), 1 = the leg's own
   stance_sweep_H: {value: 0.0}       # l_opt; IP/BFA stance set points move by this through the RG extensor phase (0 = off)
   stance_sweep_F: {value: 0.0}       # l_opt; SF/SE stance set points, the same
   G_swing_L: {value: 0.0}       # swing laws: stretch reflex of every muscle, + G (l_CE/l_opt - 1)

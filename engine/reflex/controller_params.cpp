@@ -163,6 +163,9 @@ void validate(const ControllerParams& params) {
   if (params.swing_onset_delay < 0.0) {
     throw std::invalid_argument("swing_onset_delay must not be negative");
   }
+  if (!(params.forelimb_own_load_A >= 0.0 && params.forelimb_own_load_A <= 1.0)) {
+    throw std::invalid_argument("forelimb_own_load_A must be in [0, 1]");
+  }
   if (params.swing_onset_unload_timeout < 0.0) {
     throw std::invalid_argument("swing_onset_unload_timeout must not be negative");
   }

@@ -24,10 +24,12 @@ void fill_limb_inputs(LimbInputs& in, int leg, const std::array<double, kNumLegs
                       const std::array<double, kNumMuscles>& length,
                       const std::array<double, kNumMuscles>& own_force,
                       const std::array<double, kNumMuscles>& velocity, const ReflexInputs& inputs,
-                      bool own_force_A = false) {
+                      double own_share_A = 0.0) {
   const NeighbourLegs other = neighbour_legs(leg);
   in.F_leg = force[leg];
-  in.F_A = own_force_A ? force[leg] : force[other.A];
+  // F^A: the A leg's load, or with own_share_A > 0 a blend with the leg's own (forelimbs only).
+  in.F_A = own_share_A == 0.0 ? force[other.A]
+                              : (1.0 - own_share_A) * force[other.A] + own_share_A * force[leg];
   in.F_B = force[other.B];
   in.F_C = force[other.C];
   const int first = first_muscle(leg);
@@ -106,9 +108,12 @@ std::array<double, kNumMuscles> ReflexController::step(const ReflexInputs& input
     const int first = first_muscle(leg);
     if (is_forelimb(leg)) {
       ForelimbInputs in;
-      // options.forelimb_force_A = own: the forelimb's F^A is its own load.
+      // options.forelimb_force_A = own: the forelimb's F^A is its own load; otherwise the share
+      // forelimb_own_load_A of it (0 = the other forelimb's load only).
       fill_limb_inputs(in, leg, force, length, own_force, velocity, inputs,
-                       params_.options.forelimb_force_A == ForelimbForceA::own);
+                       params_.options.forelimb_force_A == ForelimbForceA::own
+                           ? 1.0
+                           : params_.forelimb_own_load_A);
       const auto s = inputs.stance[leg] ? forelimb_stance_stimulation(in, params_)
                                         : forelimb_swing_stimulation(in, params_);
       for (int m = 0; m < kForelimbMuscles; ++m) stimulation[first + m] = s[m];

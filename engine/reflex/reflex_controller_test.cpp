@@ -61,6 +61,19 @@ TEST(ReflexController, OwnForceAMakesTheForelimbReadItsOwnLoad) {
   EXPECT_NEAR(s[flat_muscle_index(kLH, hind::VA)], 0.21, kTol);
 }
 
+TEST(ReflexController, OwnLoadShareBlendsTheForelimbsFA) {
+  ControllerParams p = simple_params();
+  p.forelimb_own_load_A = 0.25;
+  ReflexController reflex(p, kWeight, 0.001);
+  const auto s = reflex.step(rest_inputs());
+  // Eq 20, F^A = 0.75 F_other + 0.25 F_own: LF 0.75 * 0.1 + 0.25 * 0.2 = 0.125 -> 0.175;
+  // RF 0.75 * 0.2 + 0.25 * 0.1 = 0.175 -> 0.225.
+  EXPECT_NEAR(s[flat_muscle_index(kLF, fore::WE)], 0.175, kTol);
+  EXPECT_NEAR(s[flat_muscle_index(kRF, fore::WE)], 0.225, kTol);
+  p.forelimb_own_load_A = 1.5;
+  EXPECT_THROW(ReflexController(p, kWeight, 0.001), std::invalid_argument);
+}
+
 TEST(ReflexController, StanceFlagSelectsTheLaw) {
   ReflexController reflex(simple_params(), kWeight, 0.001);
   ReflexInputs in = rest_inputs();
