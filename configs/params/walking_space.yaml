@@ -10,9 +10,11 @@
 # from stage 4 on (stage 3 was made at d4f11da), the 10 ms velocity filter and the 0.2 s swing-onset
 # delay that the forefoot diagnosis recommends, the elbow's swing set points widened to +-0.4 and
 # G_EE_Fplus free; from stage 7 on (stages 4 and 5 were made with this file at 3f64d89), the
-# forelimb laws read their own load as F^A (forelimb_force_A: own), and the stance sweep
-# (stance_sweep_H/F, from 0) and the unload timeout (from 0.4 s, longer than the walk's bursts) are
-# free (docs/model.md, "Stance sweep, unload timeout, own-load forelimbs, PF onset").
+# stance sweep (stance_sweep_H/F, from 0) and the unload timeout free (stage 7: from 0.4 s; from
+# stage 8 on from 1 s, longer than every burst); stage 7 (made at abca15c) also read the forelimbs' own load as F^A
+# (forelimb_force_A: own); from stage 8 on that reading is a free share instead
+# (forelimb_own_load_A, from 0: the other forelimb's load), so the search starts at stage 5's set
+# (docs/model.md, "Stance sweep, unload timeout, own-load forelimbs, PF onset").
 #
 # Format: under `parameters`, one entry per field of felis::reflex::ControllerParams:
 #   name: {value: V, range: [LO, HI], paper: P}
@@ -105,7 +107,7 @@ parameters:
   length_delay: {value: 0.0}    # s; no neural delay
   velocity_filter_tau: {value: 0.01}  # s; from stage 4: a 10 ms low-pass on the fibre-velocity afferents (results/diagnosis/issue17_forefeet)
   swing_onset_delay: {value: 0.2}     # s; from stage 4: no CPG swing in the first 0.2 s after the drop
-  swing_onset_unload_timeout: {value: 0.4, range: [0.03, 0.4]}  # s; from stage 7: the longest wait for the unload
+  swing_onset_unload_timeout: {value: 1.0, range: [0.03, 1.0]}  # s; from stage 8 (stage 7: from 0.4 in [0.03, 0.4]): the longest wait for the unload; 1 s outlasts every burst
   lambda_IP: {value: -0.04870252041427488, range: [-0.2, 0]}
   lambda_BFA: {value: 0.05574007323581391, range: [0, 0.2]}
   lambda_VA: {value: 0.07685669117573107, range: [0, 0.2]}
@@ -126,6 +128,7 @@ parameters:
   lambda_stance_EE: {value: -0.027595012731436927, range: [-0.15, 0]}
   lambda_stance_WF: {value: -0.023018929891010287, range: [-0.15, 0.15]}
   lambda_stance_WE: {value: -0.03245166840654173, range: [-0.15, 0.15]}
+  forelimb_own_load_A: {value: 0, range: [0, 1]}  # from stage 8: the forelimb's own load's share in its F^A
   stance_sweep_H: {value: 0, range: [0, 0.3]}  # l_opt; from stage 7: the hip's stance set points sweep through the RG extensor phase
   stance_sweep_F: {value: 0, range: [0, 0.2]}  # l_opt; the shoulder's
   G_tilt_roll_rate: {value: 1.4900196716750398, range: [0, 2]}
@@ -154,5 +157,4 @@ options:
   swing_end: burst
   stretch_reference: standing            # eqs 8, 9, 16, 17 measured from the standing fibre length (issue 17)
   swing_onset_gate: unload               # a CPG swing starts only once the foot has unloaded (issue 17)
-  forelimb_force_A: own                  # from stage 7: the forelimb laws' F^A is the leg's own load
   ef_swing_drive: excitatory             # eq 25's Y term excites EF, so the elbow flexor lifts the paw (stage 3)
