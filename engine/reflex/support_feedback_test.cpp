@@ -97,6 +97,14 @@ TEST(SupportFeedback, StanceSetPointShiftMovesWhereTheReflexIsSilent) {
   for (int m = 0; m < 4; ++m) EXPECT_EQ(swing[m], swing_unshifted[m]);
 }
 
+// Every forelimb fibre at its optimal length (0.03 m): the postural terms are G (0 - lambda).
+ForelimbInputs fore_inputs_at_optimum() {
+  ForelimbInputs in;
+  in.fibre_length.fill(0.03);
+  in.optimal_length.fill(0.03);
+  return in;
+}
+
 TEST(SupportFeedback, StanceSweepMovesTheHipSetPointBackThroughTheExtensorPhase) {
   ControllerParams p = quiet_params();
   p.G_stance_Lp = 4.0;          // proximal: IP, BFA
@@ -125,9 +133,7 @@ TEST(SupportFeedback, StanceSweepMovesTheShoulderSetPoint) {
   ControllerParams p = quiet_params();
   p.G_stance_Lp = 4.0;
   p.stance_sweep_F = 0.1;
-  ForelimbInputs in;
-  in.fibre_length.fill(0.03);
-  in.optimal_length.fill(0.03);
+  ForelimbInputs in = fore_inputs_at_optimum();
   in.stance_progress = 1.0;  // SF's set point 0.05 longer (silent), SE's 0.05 shorter
   const auto s = forelimb_stance_stimulation(in, p);
   EXPECT_NEAR(s[fore::SF], kMinStimulation, kTol);
@@ -142,9 +148,7 @@ TEST(SupportFeedback, ForelimbStanceSetPointShiftPerMuscle) {
   p.lambda_stance_SE = -0.05;  // SE at l_opt, silent at 0.95: 0.1 + 4 * 0.05 = 0.3
   p.lambda_stance_EE = -0.02;  // EE at l_opt: 0.1 + 10 * 0.02 = 0.3
   p.lambda_stance_WF = 0.02;   // WF at l_opt: 0.1 - 10 * 0.02 < 0.01 -> clipped
-  ForelimbInputs in;
-  in.fibre_length.fill(0.03);
-  in.optimal_length.fill(0.03);
+  ForelimbInputs in = fore_inputs_at_optimum();
   const auto s = forelimb_stance_stimulation(in, p);
   EXPECT_NEAR(s[fore::SF], 0.1, kTol);
   EXPECT_NEAR(s[fore::SE], 0.3, kTol);
