@@ -1,13 +1,18 @@
 # Issue 17, Fig. 4: NSGA-II on the paper's two objectives (eqs 28-33: F1, F2; aggregate sum over
 # walk, slow and trot), started around the shipped set (stage 5's answer, whose file carries the
 # search space's ranges) with a spread of 2 % of each range, on stage 5's CPG inputs. The paper's
-# operators (crossover and mutation probability 0.3); 5 s episodes. Two readings of eqs 28-31 that
-# the scenario's `fitness:` offers (docs/model.md, Fitness), set in configs/optimize/fig4/ (stage
-# 5's scenarios as their base): a fall costs 2e4 per second lost (fall_gain; printed 20, so that a fall at 2 s cost 60
-# while the distance penalty is 2e4 per metre short, and the printed run's compromise fell in all
-# three patterns within 4.2 s), and eq 29's factor grows with the time lost (fall_factor:
-# time_lost; the printed 1 + t_STOP/t_MAX makes an early fall cheaper). `felis figures` draws
-# Fig. 4 from the record with the most generations under results/optimization/ (this: 65 files).
+# operators (crossover and mutation probability 0.3); 5 s episodes. Three readings of eqs 28-31
+# that the scenario's `fitness:` offers (docs/model.md, Fitness), set in configs/optimize/fig4/
+# (stage 5's scenarios as their base). Without them the compromise fell in all three patterns
+# within 4.2 s; with the first two only, its slow walk stood still:
+#  - a fall costs 2e4 per second lost (fall_gain; printed 20: a fall at 2 s cost 60, while the
+#    distance penalty is 2e4 per metre short);
+#  - eq 29's factor grows with the time lost (fall_factor: time_lost; the printed 1 + t_STOP/t_MAX
+#    makes an early fall cheaper);
+#  - F1 also counts the footfall phase error, 2e4 per cycle (phase_gain; 1.5 cycles without a
+#    stride), so a pattern that does not step costs as much as 1.5 m of distance.
+# `felis figures` draws Fig. 4 from the record with the most generations under
+# results/optimization/ (this one: 65 files).
 #   felis optimize configs/optimize/fig4_nsga2.yaml [--threads N] [--resume]
 # Keys and defaults: docs/optimize.md.
 name: fig4_nsga2
