@@ -13,9 +13,9 @@ set xlabel 'F1: stimulation + fall + distance penalty (Eq. 28)'
 set ylabel 'F2: torso oscillation (Eq. 29)'
 set key top right
 plot 'data/pareto_gen_0000.csv' using "F1":"F2" with points pt 7 ps 1.2 lc rgb '#a0bef0' title 'generation 0', \
-     'data/pareto_gen_0015.csv' using "F1":"F2" with points pt 7 ps 1.2 lc rgb '#7d98d9' title 'generation 15', \
-     'data/pareto_gen_0030.csv' using "F1":"F2" with points pt 7 ps 1.2 lc rgb '#5a73c3' title 'generation 30', \
-     'data/pareto_gen_0045.csv' using "F1":"F2" with points pt 7 ps 1.2 lc rgb '#374dac' title 'generation 45', \
-     'data/pareto_gen_0060.csv' using "F1":"F2" with points pt 7 ps 1.2 lc rgb '#142896' title 'generation 60'
+     'data/pareto_gen_0016.csv' using "F1":"F2" with points pt 7 ps 1.2 lc rgb '#7d98d9' title 'generation 16', \
+     'data/pareto_gen_0032.csv' using "F1":"F2" with points pt 7 ps 1.2 lc rgb '#5a73c3' title 'generation 32', \
+     'data/pareto_gen_0048.csv' using "F1":"F2" with points pt 7 ps 1.2 lc rgb '#374dac' title 'generation 48', \
+     'data/pareto_gen_0064.csv' using "F1":"F2" with points pt 7 ps 1.2 lc rgb '#142896' title 'generation 64'
 unset multiplot
 unset output

@@ -73,10 +73,10 @@ gaits:
     strides: 5
     duty_factor: {LF: 0.5909849749582637, RF: 0.656093489148581, LH: 0.7245409015025042, RH: 0.7495826377295493}
 optimization:
-  record: results/optimization/table1-short
+  record: results/optimization/fig4_nsga2
   generations:
-    0: {front_size: 15, F1_min: 99073.68446348788, F2_min: 130.47120863146617}
-    15: {front_size: 64, F1_min: 98100.11587727473, F2_min: 104.7925393019588}
-    30: {front_size: 64, F1_min: 97934.20512617884, F2_min: 94.59623768503332}
-    45: {front_size: 64, F1_min: 97746.37464372523, F2_min: 76.11636748989717}
-    60: {front_size: 64, F1_min: 97691.03086242973, F2_min: 71.66994062124053}
+    0: {front_size: 8, F1_min: 87572.31445014945, F2_min: 1515.815336698761}
+    16: {front_size: 32, F1_min: 81254.20029087036, F2_min: 254.22999746946584}
+    32: {front_size: 32, F1_min: 79044.2697082446, F2_min: 185.27193752655182}
+    48: {front_size: 32, F1_min: 79044.2697082446, F2_min: 181.8672183294354}
+    64: {front_size: 32, F1_min: 73307.61575326859, F2_min: 168.64327003085384}
