@@ -103,11 +103,13 @@ std::string best_scenario_text(const OptimizeSpec& spec, std::size_t scenario,
   // The free keys go in as `--set` overrides do (exact, shortest round-trip text).
   config::Document document = config::Document::load(source);
   config::apply_overrides(document, spec.instances->free_key_overrides(scenario, x));
+  // The model as the loader finds it: relative to the file that wrote the key (a `base:` file
+  // may have), not necessarily to the scenario file.
+  const std::filesystem::path model = document.root().path("model");
   YAML::Node root = document.root().node();
-  const std::filesystem::path base = std::filesystem::absolute(source).parent_path();
   const std::filesystem::path at = std::filesystem::absolute(folder);
   root["model"] =
-      (base / root["model"].as<std::string>()).lexically_normal().lexically_relative(at).string();
+      std::filesystem::absolute(model).lexically_normal().lexically_relative(at).string();
   root["controller"]["params"] =
       std::filesystem::absolute(parameters).lexically_normal().lexically_relative(at).string();
   YAML::Emitter out;

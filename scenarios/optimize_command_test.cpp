@@ -195,6 +195,27 @@ TEST(OptimizeCommand, CmaesGaitRunIsTheSameOnOneAndTwoThreadsAndWritesTheAnswer)
   EXPECT_TRUE(fs::exists(folder / "two" / "run.yaml"));
 }
 
+// A scenario that takes its model from a `base:` file elsewhere: best_scenarios/ must name the
+// model the loader found (relative to the base file), not the key's text read against the
+// scenario's own folder.
+TEST(OptimizeCommand, BestScenariosFindTheModelOfABaseFile) {
+  const fs::path folder = folder_for("best_base");
+  fs::create_directories(folder / "gaits");
+  std::ofstream(folder / "gaits" / "walk.yaml")
+      << "base: " << (kConfigs / "walk.yaml").string() << "\nname: walk\n";
+  const fs::path config = folder / "gait.yaml";
+  std::ofstream(config) << "name: gait_base\nalgorithm: cmaes\nobjective: gait\npopulation: 5\n"
+                           "generations: 1\nseed: 3\nduration: 0.3\ncmaes: {sigma0: 0.02}\n"
+                           "scenarios: [gaits/walk.yaml]\nparameters: "
+                        << (kConfigs / "params" / "optimized.yaml").string()
+                        << "\nfree: {walk.controller.cpg.period: [0.8, 1.3]}\n"
+                           "terms:\n  - {measure: survival}\n";
+  run_with_threads(config, folder / "out", 1);
+  const ScenarioSpec walk = load_scenario(folder / "out" / "best_scenarios" / "walk.yaml");
+  EXPECT_EQ(fs::canonical(walk.model_file),
+            fs::canonical(kConfigs / "models" / "cat_walking.yaml"));
+}
+
 // Readings made by hand: costs per term follow the band rule, combined over variants.
 TEST(GaitObjective, TermCostsCombineVariantsByWorstOrMean) {
   const fs::path folder = folder_for("term_costs");
