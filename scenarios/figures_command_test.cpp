@@ -151,8 +151,12 @@ TEST(MakeFigures, FromAShortRunAndASmallRecord) {
   options.video = false;
   options.skip_missing = true;
   options.progress = false;
+  // A front of an earlier record's generation 99 must not stay beside this record's.
+  fs::create_directories(options.out_dir / "data");
+  std::ofstream(options.out_dir / "data/pareto_gen_0099.csv") << "F1,F2\n1,1\n";
   const FiguresReport report = make_figures(options);
   EXPECT_TRUE(report.failed.empty()) << report.failed.front();
+  EXPECT_FALSE(fs::exists(options.out_dir / "data/pareto_gen_0099.csv"));
   for (const char* figure : {"fig4_pareto.png", "fig6_snapshots.png", "fig7_torso.png",
                              "fig8_torque.png", "metrics.yaml", "fig4_pareto.gp", "fig7_torso.gp",
                              "data/stand.csv", "data/pareto_gen_0002.csv"})

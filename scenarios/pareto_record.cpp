@@ -100,6 +100,14 @@ ParetoFigure write_pareto_figure(const OptimizationRecord& record, int count,
   ParetoFigure figure;
   std::vector<render::PlotRun> runs;
   fs::create_directories(data_dir);
+  // The fronts of an earlier record (other generation numbers) would otherwise stay beside the
+  // new ones: remove every pareto_gen_*.csv first.
+  std::error_code error;
+  for (const fs::directory_entry& entry : fs::directory_iterator(data_dir, error)) {
+    const std::string file_name = entry.path().filename().string();
+    if (file_name.rfind("pareto_gen_", 0) == 0 && entry.path().extension() == ".csv")
+      fs::remove(entry.path(), error);
+  }
   for (std::size_t index : evenly_spaced_indices(record.generations.size(), count)) {
     const GenerationFile& file = record.generations[index];
     std::vector<Objectives> front = pareto_front(read_objectives(file.csv));
