@@ -1,4 +1,4 @@
-# slow.yaml with the values found by felis optimize configs/optimize/walk_stage9.yaml
+# slow.yaml with the values found by felis optimize configs/optimize/walk_stage9.yaml --set generations=60
 # (its free keys set, its controller parameters = the run's best.yaml)
 name: slow
 model: ../../../../configs/models/cat_walking.yaml
@@ -15,11 +15,11 @@ controller:
   params: ../best.yaml
   cpg:
     gait: walk
-    period: 1.2810294308905155
-    drive: 1.0888932596391125
+    period: 1.3526922199869742
+    drive: 1.1447038221251251
     coupling_gain: 0.2
     feedback_gain: 0.0
-    stance_fraction: 0.6072889311272266
+    stance_fraction: 0.5992765124748902
 output:
   timeseries: true
   summary: true

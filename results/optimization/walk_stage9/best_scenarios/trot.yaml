@@ -1,4 +1,4 @@
-# trot.yaml with the values found by felis optimize configs/optimize/walk_stage9.yaml
+# trot.yaml with the values found by felis optimize configs/optimize/walk_stage9.yaml --set generations=60
 # (its free keys set, its controller parameters = the run's best.yaml)
 name: trot
 model: ../../../../configs/models/cat_walking.yaml
@@ -15,11 +15,11 @@ controller:
   params: ../best.yaml
   cpg:
     gait: trot
-    period: 0.5579692203788054
-    drive: 1.1787863451240308
+    period: 0.5366501598146631
+    drive: 1.1495208115603572
     coupling_gain: 0.2
     feedback_gain: 0.0
-    stance_fraction: 0.5278506384601322
+    stance_fraction: 0.5250853382988375
 output:
   timeseries: true
   summary: true

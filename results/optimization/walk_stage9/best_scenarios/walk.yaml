@@ -1,4 +1,4 @@
-# walk.yaml with the values found by felis optimize configs/optimize/walk_stage9.yaml
+# walk.yaml with the values found by felis optimize configs/optimize/walk_stage9.yaml --set generations=60
 # (its free keys set, its controller parameters = the run's best.yaml)
 name: walk
 model: ../../../../configs/models/cat_walking.yaml
@@ -15,11 +15,11 @@ controller:
   params: ../best.yaml
   cpg:
     gait: walk
-    period: 1.1170304676490481
-    drive: 1.075778022858182
+    period: 1.108553220934294
+    drive: 1.0465177242969566
     coupling_gain: 0.2
     feedback_gain: 0.0
-    stance_fraction: 0.5330769941832247
+    stance_fraction: 0.5229308071394103
 output:
   timeseries: true
   summary: true
