@@ -6,6 +6,7 @@
 #include "engine/optimize/output_files.hpp"
 #include "scenarios/config/config_error.hpp"
 #include "scenarios/config/config_reader.hpp"
+#include "scenarios/config/file_snapshot.hpp"
 #include "scenarios/optimize_terms_loader.hpp"
 #include "scenarios/scenario_loader.hpp"
 
@@ -92,8 +93,11 @@ std::vector<optimize::FreeParameter> free_parameters_of(const ParameterFile& fil
   return result;
 }
 
-// Loads every scenario under every variant; an error names the variant that caused it.
-std::vector<std::vector<ScenarioSpec>> load_all(const MapReader& root, const OptimizeSpec& spec) {
+// Loads every scenario under every variant; an error names the variant that caused it. Every file
+// read on the way (scenario, model, parameter and base files) is recorded in `files_read`.
+std::vector<std::vector<ScenarioSpec>> load_all(const MapReader& root, const OptimizeSpec& spec,
+                                                config::FileSnapshot& files_read) {
+  const config::FileSnapshotScope record(files_read, /*record=*/true);
   std::vector<std::vector<ScenarioSpec>> loaded;
   for (const std::filesystem::path& file : spec.scenario_files) {
     std::vector<ScenarioSpec> per_variant;
@@ -182,7 +186,8 @@ OptimizeSpec load_optimize_spec(const std::filesystem::path& file,
     }
     spec.free_parameters = free_parameters_of(spec.parameter_file, start ? &*start : nullptr, root);
     spec.variants = read_variants(root);
-    const std::vector<std::vector<ScenarioSpec>> loaded = load_all(root, spec);
+    config::FileSnapshot files_read;
+    const std::vector<std::vector<ScenarioSpec>> loaded = load_all(root, spec, files_read);
     std::vector<std::string> names;
     for (const auto& per_variant : loaded) names.push_back(per_variant.front().name);
     for (std::size_t i = 0; i < names.size(); ++i) {
@@ -208,9 +213,9 @@ OptimizeSpec load_optimize_spec(const std::filesystem::path& file,
       scenario.episode.stop_on_fall = true;
       spec.scenarios.push_back(std::move(scenario));
     }
-    spec.instances = std::make_shared<const ScenarioInstances>(spec.scenario_files, spec.variants,
-                                                               loaded, spec.duration,
-                                                               spec.parameter_file, spec.free_keys);
+    spec.instances = std::make_shared<const ScenarioInstances>(
+        spec.scenario_files, spec.variants, loaded, spec.duration, spec.parameter_file,
+        spec.free_keys, std::move(files_read));
     root.ignore("zdt1_dimension");
   } else {
     spec.zdt1_dimension = root.integer_in("zdt1_dimension", 30, Range::closed(2, 1000));

@@ -28,12 +28,14 @@ ScenarioInstances::ScenarioInstances(std::vector<std::filesystem::path> files,
                                      std::vector<std::vector<std::string>> variants,
                                      std::vector<std::vector<ScenarioSpec>> loaded, double duration,
                                      ParameterFile parameters,
-                                     std::vector<FreeScenarioKey> free_keys)
+                                     std::vector<FreeScenarioKey> free_keys,
+                                     config::FileSnapshot files_read)
     : files_(std::move(files)),
       variants_(std::move(variants)),
       duration_(duration),
       parameters_(std::move(parameters)),
-      free_keys_(std::move(free_keys)) {
+      free_keys_(std::move(free_keys)),
+      snapshot_(std::move(files_read)) {
   if (loaded.size() != files_.size() || variants_.empty())
     throw std::invalid_argument("ScenarioInstances: one list of loaded variants per file");
   for (const ParameterEntry& e : parameters_.free_parameters()) parameter_names_.push_back(e.name);
@@ -47,12 +49,6 @@ ScenarioInstances::ScenarioInstances(std::vector<std::filesystem::path> files,
     names_.push_back(per_variant.front().name);
     loaded_.push_back(std::move(per_variant));
   }
-  // The files that instance() loads again for the scenarios with free keys, as they are now: a
-  // file edited during the search then changes nothing (file_snapshot.hpp).
-  config::FileSnapshotScope record(snapshot_, /*record=*/true);
-  for (std::size_t s = 0; s < files_.size(); ++s)
-    if (has_free_keys_[s])
-      for (const std::vector<std::string>& variant : variants_) load_scenario(files_[s], variant);
 }
 
 std::vector<std::string> ScenarioInstances::free_key_overrides(std::size_t scenario,

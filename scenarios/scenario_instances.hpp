@@ -27,12 +27,15 @@ class ScenarioInstances {
  public:
   /// `variants`: the overrides of each start-condition variant (at least one; an empty one is the
   /// scenario as written); `loaded[s][v]`: scenario file s loaded with variant v's overrides.
-  /// Every episode lasts `duration` and stops at a fall. Throws std::invalid_argument for a
+  /// `files_read`: the texts of the files read while `loaded` was loaded (a recording
+  /// config::FileSnapshotScope): the scenarios with free keys are reloaded from them, not from
+  /// disk. Every episode lasts `duration` and stops at a fall. Throws std::invalid_argument for a
   /// scenario whose controller is not `reflex`.
   ScenarioInstances(std::vector<std::filesystem::path> files,
                     std::vector<std::vector<std::string>> variants,
                     std::vector<std::vector<ScenarioSpec>> loaded, double duration,
-                    ParameterFile parameters, std::vector<FreeScenarioKey> free_keys);
+                    ParameterFile parameters, std::vector<FreeScenarioKey> free_keys,
+                    config::FileSnapshot files_read);
 
   std::size_t scenario_count() const { return files_.size(); }
   std::size_t variant_count() const { return variants_.size(); }
@@ -60,8 +63,8 @@ class ScenarioInstances {
   std::vector<std::string> names_;
   std::vector<std::vector<ScenarioSpec>> loaded_;  // [scenario][variant], without free keys
   std::vector<bool> has_free_keys_;
-  // The scenario, model and parameter files of the scenarios with free keys, as read at
-  // construction: instance() reloads them from here, not from disk.
+  // The scenario, model and parameter files as the loader read them: instance() reloads the
+  // scenarios with free keys from here, not from disk.
   config::FileSnapshot snapshot_;
 };
 

@@ -27,9 +27,9 @@ void fill_limb_inputs(LimbInputs& in, int leg, const std::array<double, kNumLegs
                       double own_share_A = 0.0) {
   const NeighbourLegs other = neighbour_legs(leg);
   in.F_leg = force[leg];
-  // F^A: the A leg's load, or with own_share_A > 0 a blend with the leg's own (forelimbs only).
-  in.F_A = own_share_A == 0.0 ? force[other.A]
-                              : (1.0 - own_share_A) * force[other.A] + own_share_A * force[leg];
+  // F^A: the A leg's load blended with the leg's own (own_share_A > 0: forelimbs only). A share of
+  // 0 gives force[other.A] exactly.
+  in.F_A = (1.0 - own_share_A) * force[other.A] + own_share_A * force[leg];
   in.F_B = force[other.B];
   in.F_C = force[other.C];
   const int first = first_muscle(leg);

@@ -3,8 +3,8 @@
 // scenario keys loads each scenario again for every candidate; without the snapshot, editing a
 // scenario, model or parameter file while it runs would change the candidates' results.
 //
-// Usage: on one thread, `FileSnapshotScope record(snapshot, FileSnapshotScope::record)` around the
-// first loads; later, on any thread, `FileSnapshotScope replay(snapshot)` around each load. Every
+// Usage: on one thread, `FileSnapshotScope record(snapshot, /*record=*/true)` around the first
+// loads; later, on any thread, `FileSnapshotScope replay(snapshot)` around each load. Every
 // configuration file read on that thread while a scope is alive (config::load_document and so
 // every scenario, model, parameter and base file) then goes through the snapshot: recorded on
 // first read, or read back. A file that a replayed load reads but the snapshot lacks is read from
