@@ -143,6 +143,7 @@ parameters:
   swing_onset_unload: {value: 0.1}  # body weight; with options.swing_onset_gate: unload, a CPG swing waits for the foot load to fall below this
   swing_onset_early_rg: {value: -0.2}  # rising RG output above which an unloaded leg may swing early, with options.swing_onset_early (ours, issue 17)
   swing_onset_unload_timeout: {value: 0.0}  # s; with options.swing_onset_gate: unload, a requested swing starts after this wait even on a loaded foot (0 = it waits until the burst ends)
+  swing_min_airborne: {value: 0.0}  # s; with options.swing_end: burst, a foot that lifted off late in the burst keeps its swing law until it lands or has been this long in the air (0 = off)
 
   # --- Sensing (not in the paper) ---
   stance_F_on: {value: 0.05}    # stance when the foot force exceeds 5 % of body weight

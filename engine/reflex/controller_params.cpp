@@ -169,6 +169,9 @@ void validate(const ControllerParams& params) {
   if (params.swing_onset_unload_timeout < 0.0) {
     throw std::invalid_argument("swing_onset_unload_timeout must not be negative");
   }
+  if (params.swing_min_airborne < 0.0) {
+    throw std::invalid_argument("swing_min_airborne must not be negative");
+  }
   // Negative stretch or velocity gains of the support reflexes would push a stretched muscle to
   // relax and an accelerating joint to speed up: refuse them rather than run a runaway.
   for (double gain : {params.G_stance_L, params.G_stance_V, params.G_stance_Lp, params.G_stance_Vp,

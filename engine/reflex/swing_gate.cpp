@@ -12,6 +12,7 @@ SwingGate::SwingGate(const ControllerParams& params, bool early)
       unload_(params.swing_onset_unload),
       delay_(params.swing_onset_delay),
       unload_timeout_(params.swing_onset_unload_timeout),
+      min_airborne_(params.swing_min_airborne),
       early_(early),
       early_rg_(params.swing_onset_early_rg) {}
 
@@ -51,7 +52,17 @@ bool SwingGate::update(bool loaded, double rg_output, double t, double load) {
   }
   if (in_swing_) landed_ = false;
   if (in_swing_ && above) burst_seen_ = true;
-  const bool burst_over = end_ == SwingEnd::burst || loaded;  // touch-down, or the burst's end
+  // The foot's time in the air within this swing law (its lift-off, reset by a touch-down).
+  if (in_swing_ && !loaded && !airborne_) {
+    airborne_ = true;
+    airborne_since_ = t;
+  }
+  if (loaded || !in_swing_) airborne_ = false;
+  // With swing_end = burst the burst's end ends the swing, unless the foot lifted off less than
+  // min_airborne_ ago: a foot that left the ground at the end of its burst is not put down at
+  // once, so a late lift-off still makes a step (the trot's hind feet lifted 10 ms before it).
+  const bool short_flight = airborne_ && t - airborne_since_ < min_airborne_;
+  const bool burst_over = (end_ == SwingEnd::burst && !short_flight) || loaded;
   if (in_swing_ && burst_seen_ && burst_over && !above) in_swing_ = false;
   last_rg_ = rg_output;
   above_ = above;
@@ -68,6 +79,8 @@ void SwingGate::reset() {
   requested_at_ = 0.0;
   above_ = false;
   started_ = false;
+  airborne_ = false;
+  airborne_since_ = 0.0;
 }
 
 LegSwingGates::LegSwingGates(const ControllerParams& params)

@@ -5,7 +5,9 @@
 //         and ends at the first sample with the foot loaded once the output is back below it.
 //         A foot that bounces off the ground during the RG's stance phase keeps the stance law.
 //         With swing_end = burst the swing also ends, loaded or not, once the output is back below
-//         swing_onset_rg: the swing law runs for the flexor burst only.
+//         swing_onset_rg: the swing law runs for the flexor burst only. With swing_min_airborne
+//         > 0 a foot that has been off the ground for less than that when the burst ends keeps
+//         its swing law until it lands or has been that long in the air.
 //         With swing_onset_gate = unload the crossing only requests the swing: the leg keeps its
 //         stance law until its foot load falls below swing_onset_unload (body weight), and a burst
 //         that ends first (output back below swing_onset_rg) drops the request. With
@@ -50,16 +52,19 @@ class SwingGate {
   double unload_;
   double delay_;
   double unload_timeout_;  // s, 0 = wait for the unload until the burst ends
+  double min_airborne_;    // s, 0 = a burst's end always ends the swing (swing_end = burst)
   bool early_;
   double early_rg_;
   bool in_swing_ = false;
-  bool burst_seen_ = false;    // the current swing has seen the RG output above the threshold
-  double last_rg_ = 0.0;       // RG output at the previous sample (rising or not)
-  bool landed_ = false;        // the foot has been loaded since the last swing (early onset only)
-  bool requested_ = false;     // the RG asked for a swing that waits for the foot to unload
-  double requested_at_ = 0.0;  // s, when it asked
-  bool above_ = false;         // RG output above the threshold at the previous sample
-  bool started_ = false;       // a first sample was seen (no crossing is counted at the first)
+  bool burst_seen_ = false;      // the current swing has seen the RG output above the threshold
+  double last_rg_ = 0.0;         // RG output at the previous sample (rising or not)
+  bool landed_ = false;          // the foot has been loaded since the last swing (early onset only)
+  bool requested_ = false;       // the RG asked for a swing that waits for the foot to unload
+  double requested_at_ = 0.0;    // s, when it asked
+  bool above_ = false;           // RG output above the threshold at the previous sample
+  bool started_ = false;         // a first sample was seen (no crossing is counted at the first)
+  bool airborne_ = false;        // in the swing law, the foot unloaded since airborne_since_
+  double airborne_since_ = 0.0;  // s, its lift-off within the current swing law
 };
 
 // What each leg's pattern-formation neurons see as their RG input (options.pf_onset): the RG

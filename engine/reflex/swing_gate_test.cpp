@@ -91,6 +91,39 @@ TEST(SwingGate, BurstEndEndsTheSwingInTheAir) {
   EXPECT_FALSE(burst.update(true, 0.31));  // next burst
 }
 
+TEST(SwingGate, MinimumAirborneTimeKeepsALateLiftOffInTheSwingLaw) {
+  ControllerParams p = cpg_params(0.3);
+  p.options.swing_end = SwingEnd::burst;
+  p.swing_min_airborne = 0.06;
+  SwingGate gate{p};
+  EXPECT_TRUE(gate.update(true, 0.0, 1.00));
+  EXPECT_FALSE(gate.update(true, 0.4, 1.01));    // burst begins on a loaded foot
+  EXPECT_FALSE(gate.update(true, 0.5, 1.10));    // still loaded
+  EXPECT_FALSE(gate.update(false, 0.35, 1.20));  // lifts off at 1.20 s
+  EXPECT_FALSE(gate.update(false, 0.2, 1.22));   // burst over 20 ms after lift-off: swing kept
+  EXPECT_FALSE(gate.update(false, 0.1, 1.25));   // 50 ms in the air
+  EXPECT_TRUE(gate.update(false, 0.0, 1.27));    // 70 ms in the air: stance law, foot in the air
+  // A foot that has been in the air for 70 ms when the burst ends: the burst's end ends it.
+  EXPECT_FALSE(gate.update(true, 0.4, 2.00));
+  EXPECT_FALSE(gate.update(false, 0.5, 2.01));
+  EXPECT_TRUE(gate.update(false, 0.2, 2.08));
+  // A late lift-off that lands within the minimum: touch-down ends the swing.
+  EXPECT_FALSE(gate.update(true, 0.4, 3.00));
+  EXPECT_FALSE(gate.update(false, 0.35, 3.20));
+  EXPECT_FALSE(gate.update(false, 0.2, 3.21));
+  EXPECT_TRUE(gate.update(true, 0.1, 3.23));
+}
+
+TEST(SwingGate, WithoutAMinimumAirborneTimeTheBurstEndEndsALateLiftOff) {
+  ControllerParams p = cpg_params(0.3);
+  p.options.swing_end = SwingEnd::burst;
+  SwingGate gate{p};
+  EXPECT_TRUE(gate.update(true, 0.0, 1.00));
+  EXPECT_FALSE(gate.update(true, 0.4, 1.01));
+  EXPECT_FALSE(gate.update(false, 0.35, 1.20));
+  EXPECT_TRUE(gate.update(false, 0.2, 1.22));  // 20 ms in the air, burst over: stance law
+}
+
 ControllerParams unload_params(double threshold, double unload) {
   ControllerParams p = cpg_params(threshold);
   p.options.swing_onset_gate = SwingOnsetGate::unload;
