@@ -1,0 +1,56 @@
+# Issue 17, stage 14: stage 13's space and cost from stage 13's answer
+# (results/optimization/walk_stage13/, generations 0-9), with two of the 60 s robustness cases
+# as variants beside the drops: friction 0.6 and the torso 10 % heavier (3.63 kg). Stage 13's
+# answer walks at 0.205 m/s with 0.235 m strides (20 s) but survives 15 of the 18 robustness
+# runs: the slow walk falls at friction 0.6 (6.0 s) and with the heavier torso (8.4 s), the trot
+# with the heavier torso (1.9 s).
+#   felis optimize configs/optimize/walk_stage14.yaml [--threads N] [--resume]
+# Keys and defaults: docs/optimize.md.
+name: walk_stage14
+algorithm: cmaes
+objective: gait
+population: 16
+generations: 20
+seed: 14
+cmaes:
+  sigma0: 0.015
+duration: 20.0
+scenarios:
+  - ../../results/optimization/walk_stage13/best_scenarios/walk.yaml
+  - ../../results/optimization/walk_stage13/best_scenarios/slow.yaml
+  - ../../results/optimization/walk_stage13/best_scenarios/trot.yaml
+parameters: stage12/walking_space.yaml
+start_from: ../../results/optimization/walk_stage13/best.yaml
+variants:
+  - {start.drop_height: 0.005}
+  - {start.drop_height: 0.012}
+  - {terrain.friction: 0.6}
+  - {model.torso.mass: 3.63}
+variant_aggregate: mean
+free:
+  walk.controller.cpg.period: [0.6, 1.3]
+  slow.controller.cpg.period: [0.9, 1.8]
+  trot.controller.cpg.period: [0.35, 0.65]
+  walk.controller.cpg.stance_fraction: [0.45, 0.65]
+  slow.controller.cpg.stance_fraction: [0.5, 0.65]
+  trot.controller.cpg.stance_fraction: [0.4, 0.6]
+  walk.controller.cpg.drive: [0.7, 1.6]
+  slow.controller.cpg.drive: [0.7, 1.6]
+  trot.controller.cpg.drive: [0.7, 1.6]
+terms:
+  - {measure: survival, weight: 3000}
+  - {measure: phase_error, tolerance: 0.06, weight: 2000}
+  - {measure: steady_speed, scenarios: [walk], band: [0.3, 0.8], weight: 1000}
+  - {measure: steady_speed, scenarios: [slow], at_least: 0.15, weight: 600}
+  - {measure: steady_speed, scenarios: [trot], at_least: 0.5, weight: 600}
+  - {measure: speed_order, faster: walk, slower: slow, factor: 1.25, weight: 1200}
+  - {measure: speed_order, faster: trot, slower: walk, factor: 1.25, weight: 1200}
+  - {measure: cycle, scenarios: [slow], at_least: 1.2, weight: 100}
+  - {measure: cycle, scenarios: [walk], band: [0.7, 1.1], weight: 100}
+  - {measure: cycle, scenarios: [trot], at_most: 0.6, weight: 100}
+  - {measure: stride_length, scenarios: [walk, slow], at_least: 0.2, weight: 500}
+  - {measure: duty_factor, scenarios: [walk, slow], band: [0.55, 0.8], weight: 50}
+  - {measure: duty_factor, scenarios: [trot], band: [0.3, 0.6], weight: 100}
+  - {measure: foot_clearance, at_least: 0.015, weight: 400}
+  - {measure: forward_fraction, weight: 20}
+  - {measure: short_liftoffs, weight: 0.2}
