@@ -103,6 +103,7 @@ parameters:
   # --- Support feedback (ours, not in the paper; 0 = the laws as printed; docs/model.md) ---
   G_VA_Fplus: {value: 0.0}      # VA own-force feedback in stance, + G F_VA/F_max (III-B-1 text: "F+")
   G_EE_Fplus: {value: 0.0}      # EE own-force feedback in stance, + G F_EE/F_max
+  G_VA_Fleg: {value: 0.0}       # VA own-foot-load feedback in stance, + G F_leg (load of the leg's own foot)
   G_stance_L: {value: 0.0}      # stance stretch reflex of the knee/elbow/wrist muscles, + G (l_CE/l_opt - 1)
   G_stance_V: {value: 0.0}      # s; their velocity reflex, + G v_CE/l_opt
   G_stance_Lp: {value: 0.0}     # the same stretch reflex for the hip and shoulder muscles

@@ -47,10 +47,10 @@ std::array<double, 4> hindlimb_stance_stimulation(const HindlimbInputs& in,
   s[hind::BFP] = p.S0_BFP + p.C_BFP_s - p.G_BFP_F * interlimb;
   // Eq 11: S_VA = S_0,VA + G_VA^F F^A F^B
   s[hind::VA] = p.S0_VA + p.G_VA_F * interlimb;
-  // Support feedback (ours, 0 = printed): VA's own F+ (III-B-1 text), vestibular and postural
-  // reflexes.
-  s[hind::VA] += p.G_VA_Fplus * in.own_force[hind::VA] + vestibular_feedback(in, p) +
-                 p.G_RG_VA * in.rg_extensor;
+  // Support feedback (ours, 0 = printed): VA's own F+ (III-B-1 text), its own foot's load,
+  // vestibular and postural reflexes.
+  s[hind::VA] += p.G_VA_Fplus * in.own_force[hind::VA] + p.G_VA_Fleg * in.F_leg +
+                 vestibular_feedback(in, p) + p.G_RG_VA * in.rg_extensor;
   // Stance sweep (ours, 0 = off): the hip's set point moves back through the extensor phase.
   const double sweep = p.stance_sweep_H * (in.stance_progress - 0.5);
   const std::array<double, 4> lambda{p.lambda_stance_IP + sweep, p.lambda_stance_BFA - sweep,

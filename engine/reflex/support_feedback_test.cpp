@@ -1,5 +1,6 @@
-// The support feedback added to the stance laws (G_VA_Fplus, G_EE_Fplus, G_stance_*, G_tilt_*):
-// each term checked against a hand computation, and 0 gains leave the printed laws untouched.
+// The support feedback added to the stance laws (G_VA_Fplus, G_VA_Fleg, G_EE_Fplus, G_stance_*,
+// G_tilt_*): each term checked against a hand computation, and 0 gains leave the printed laws
+// untouched.
 #include <gtest/gtest.h>
 
 #include "engine/reflex/forelimb_reflex.hpp"
@@ -72,6 +73,27 @@ TEST(SupportFeedback, VastiOwnForceAndPosturalReflex) {
   // The swing laws do not see the support feedback: eq 14 = S0 - G_VA^y Y + C_VA.
   const auto swing = hindlimb_swing_stimulation(in, p);
   EXPECT_NEAR(swing[hind::VA], 0.1 - p.G_VA_Y * 0.0 + p.C_VA, kTol);
+}
+
+TEST(SupportFeedback, VastiOwnFootLoad) {
+  ControllerParams p = quiet_params();
+  p.G_VA_F = 3.0;  // eq 11's interlimb term, zero here: the leg stands alone on its girdle
+  p.G_VA_Fleg = 0.8;
+  HindlimbInputs in;
+  in.optimal_length = {0.04, 0.04, 0.05, 0.025};
+  in.fibre_length = in.optimal_length;  // no stretch
+  in.F_leg = 0.5;                       // the leg's own foot carries half the body weight
+  in.F_A = 0.0;                         // the contralateral hind foot is in the air (trot)
+  in.F_B = 0.0;                         // and so is the ipsilateral forefoot
+  const auto s = hindlimb_stance_stimulation(in, p);
+  // VA: 0.1 + 3 * 0 * 0 + 0.8 * 0.5 = 0.5; the other muscles keep S0 = 0.1.
+  EXPECT_NEAR(s[hind::VA], 0.5, kTol);
+  EXPECT_NEAR(s[hind::IP], 0.1, kTol);
+  EXPECT_NEAR(s[hind::BFA], 0.1, kTol);
+  EXPECT_NEAR(s[hind::BFP], 0.1, kTol);
+  // Only the stance law reads it: eq 14 = S0 - G_VA^y Y + C_VA.
+  const auto swing = hindlimb_swing_stimulation(in, p);
+  EXPECT_NEAR(swing[hind::VA], 0.1 + p.C_VA, kTol);
 }
 
 TEST(SupportFeedback, StanceSetPointShiftMovesWhereTheReflexIsSilent) {
