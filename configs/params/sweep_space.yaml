@@ -1,5 +1,6 @@
-# The search space of issue #17's stage 6: configs/params/optimized.yaml (stage 5's answer, made
-# by `felis optimize configs/optimize/walk_stage5.yaml --set generations=17`) as the start, with
+# The search space of issue #17's stage 6: stage 5's answer (results/optimization/walk_stage5/
+# best.yaml, shipped as configs/params/optimized.yaml until stage 15; made by `felis optimize
+# configs/optimize/walk_stage5.yaml --set generations=17`) as the start, with
 # ranges on 31 values only, so that a CMA-ES with a wider step (sigma0 0.1) can move them:
 #  - the new stance sweep (stance_sweep_H 0.1, stance_sweep_F 0.02 to start; docs/model.md,
 #    "Stance sweep") and swing_onset_unload_timeout (0.2 s);
