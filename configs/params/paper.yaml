@@ -182,3 +182,4 @@ options:
   swing_onset_early: none                # swing_onset: cpg: an unloaded leg may also swing in its late extensor phase (none | forelimbs | all)
   pf_onset: rg                           # PF bursts from the RG flexor burst, or from the leg's swing law onset (rg | swing_law)
   forelimb_force_A: contralateral        # forelimb F^A (eqs 16-18, 20): the other forelimb's load, or the leg's own (contralateral | own)
+  stance_sweep_early_stance: hold_end    # stance sweep of a stance law begun in the RG flexor tail: set points held retracted, or the sweep restarted (hold_end | restart)

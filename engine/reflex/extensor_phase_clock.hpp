@@ -8,6 +8,9 @@
 // makes the clock follow the CPG input: a longer period or stance fraction stretches it, with
 // nothing else to configure. Until a leg has timed one whole extensor phase its progress is 0.5
 // (the middle: no sweep).
+// With restart_early_stance, a leg whose stance law begins in the flexor phase (its foot landed, or
+// its swing law ended, before the extensor phase) reads 0 from that onset until the extensor phase
+// begins, instead of 1 (options.stance_sweep_early_stance: restart).
 // Deterministic, no timing of its own: one update per control sample.
 #pragma once
 
@@ -21,16 +24,22 @@ class ExtensorPhaseClock {
  public:
   // One sample at time t [s] with each leg's RG output (y_f - y_e).
   const std::array<double, kNumLegs>& update(double t, const std::array<double, kNumLegs>& rg);
+  // The same, knowing which legs run their stance law now.
+  const std::array<double, kNumLegs>& update(double t, const std::array<double, kNumLegs>& rg,
+                                             const std::array<bool, kNumLegs>& stance_law,
+                                             bool restart_early_stance);
   const std::array<double, kNumLegs>& progress() const { return progress_; }
   void reset();
 
  private:
   struct Leg {
-    bool seen = false;         // a first sample was seen
-    bool extensor = false;     // the RG is in its extensor phase (output <= 0)
-    double started = 0.0;      // s, the current extensor phase's downward crossing
-    bool timing = false;       // the current extensor phase began at a crossing we saw
-    double last_length = 0.0;  // s, the previous complete extensor phase (0 = none yet)
+    bool seen = false;          // a first sample was seen
+    bool extensor = false;      // the RG is in its extensor phase (output <= 0)
+    double started = 0.0;       // s, the current extensor phase's downward crossing
+    bool timing = false;        // the current extensor phase began at a crossing we saw
+    double last_length = 0.0;   // s, the previous complete extensor phase (0 = none yet)
+    bool stance_law = true;     // the leg ran its stance law at the last sample
+    bool early_stance = false;  // its stance law began in the current flexor phase
   };
   std::array<Leg, kNumLegs> legs_{};
   std::array<double, kNumLegs> progress_{0.5, 0.5, 0.5, 0.5};

@@ -54,7 +54,9 @@ void ReflexCpgController::compute_stimulations(const body::Sensors& sensors, dou
   inputs_.stance = swing_gates_.update(stance, rhythm_.outputs(), sensors.time, load);
   pattern_.step(dt, reflex::pattern_formation_drive(rhythm_.outputs(), inputs_.stance,
                                                     spec_.reflex.options.pf_onset));
-  inputs_.stance_progress = extensor_clock_.update(sensors.time, rhythm_.outputs());
+  inputs_.stance_progress = extensor_clock_.update(
+      sensors.time, rhythm_.outputs(), inputs_.stance,
+      spec_.reflex.options.stance_sweep_early_stance == reflex::StanceSweepEarlyStance::restart);
   inputs_.ground_force = sensors.foot_force;
   // Rates by difference of successive samples (0 at the first one).
   inputs_.torso_roll_rate = have_attitude_ ? (sensors.torso_roll - inputs_.torso_roll) / dt : 0.0;
