@@ -7,12 +7,12 @@ namespace felis::reflex {
 const std::array<double, kNumLegs>& ExtensorPhaseClock::update(
     double t, const std::array<double, kNumLegs>& rg) {
   static const std::array<bool, kNumLegs> kAllStance{true, true, true, true};
-  return update(t, rg, kAllStance, false);
+  return update(t, rg, kAllStance);
 }
 
 const std::array<double, kNumLegs>& ExtensorPhaseClock::update(
-    double t, const std::array<double, kNumLegs>& rg, const std::array<bool, kNumLegs>& stance_law,
-    bool restart_early_stance) {
+    double t, const std::array<double, kNumLegs>& rg,
+    const std::array<bool, kNumLegs>& stance_law) {
   for (int i = 0; i < kNumLegs; ++i) {
     Leg& leg = legs_[i];
     const bool extensor = rg[i] <= 0.0;
@@ -25,7 +25,7 @@ const std::array<double, kNumLegs>& ExtensorPhaseClock::update(
       leg.timing = false;
     }
     // A stance law that begins in the flexor phase: the foot is down before its extensor phase.
-    if (restart_early_stance && leg.seen && !extensor && stance_law[i] && !leg.stance_law)
+    if (restart_early_stance_ && leg.seen && !extensor && stance_law[i] && !leg.stance_law)
       leg.early_stance = true;
     leg.extensor = extensor;
     leg.stance_law = stance_law[i];

@@ -8,26 +8,28 @@
 // makes the clock follow the CPG input: a longer period or stance fraction stretches it, with
 // nothing else to configure. Until a leg has timed one whole extensor phase its progress is 0.5
 // (the middle: no sweep).
-// With restart_early_stance, a leg whose stance law begins in the flexor phase (its foot landed, or
-// its swing law ended, before the extensor phase) reads 0 from that onset until the extensor phase
-// begins, instead of 1 (options.stance_sweep_early_stance: restart).
+// With options.stance_sweep_early_stance = restart, a leg whose stance law begins in the flexor
+// phase (its foot landed, or its swing law ended, before the extensor phase) reads 0 from that
+// onset until the extensor phase begins, instead of 1.
 // Deterministic, no timing of its own: one update per control sample.
 #pragma once
 
 #include <array>
 
+#include "engine/reflex/controller_params.hpp"
 #include "engine/reflex/muscle_layout.hpp"
 
 namespace felis::reflex {
 
 class ExtensorPhaseClock {
  public:
-  // One sample at time t [s] with each leg's RG output (y_f - y_e).
+  explicit ExtensorPhaseClock(StanceSweepEarlyStance early = StanceSweepEarlyStance::hold_end)
+      : restart_early_stance_(early == StanceSweepEarlyStance::restart) {}
+  // One sample at time t [s] with each leg's RG output (y_f - y_e), every leg in its stance law.
   const std::array<double, kNumLegs>& update(double t, const std::array<double, kNumLegs>& rg);
-  // The same, knowing which legs run their stance law now.
+  // The same, knowing which legs run their stance law now (read only with restart).
   const std::array<double, kNumLegs>& update(double t, const std::array<double, kNumLegs>& rg,
-                                             const std::array<bool, kNumLegs>& stance_law,
-                                             bool restart_early_stance);
+                                             const std::array<bool, kNumLegs>& stance_law);
   const std::array<double, kNumLegs>& progress() const { return progress_; }
   void reset();
 
@@ -41,6 +43,7 @@ class ExtensorPhaseClock {
     bool stance_law = true;     // the leg ran its stance law at the last sample
     bool early_stance = false;  // its stance law began in the current flexor phase
   };
+  bool restart_early_stance_;
   std::array<Leg, kNumLegs> legs_{};
   std::array<double, kNumLegs> progress_{0.5, 0.5, 0.5, 0.5};
 };

@@ -51,20 +51,21 @@ TEST(ExtensorPhaseClock, EarlyStanceRestartsTheSweep) {
   const std::array<bool, kNumLegs> swing{false, false, false, false};
   const std::array<bool, kNumLegs> stance{true, true, true, true};
   for (bool restart : {false, true}) {
-    ExtensorPhaseClock clock;
-    clock.update(0.0, all(0.3), stance, restart);
-    clock.update(1.0, all(-0.2), stance, restart);  // extensor phase 1.0 - 1.6 s: 0.6 s
+    ExtensorPhaseClock clock{restart ? StanceSweepEarlyStance::restart
+                                     : StanceSweepEarlyStance::hold_end};
+    clock.update(0.0, all(0.3), stance);
+    clock.update(1.0, all(-0.2), stance);  // extensor phase 1.0 - 1.6 s: 0.6 s
     // The flexor phase begins with the leg still in its stance law: 1 either way.
-    EXPECT_DOUBLE_EQ(clock.update(1.6, all(0.3), stance, restart)[0], 1.0);
-    clock.update(1.65, all(0.3), swing, restart);  // it swings
+    EXPECT_DOUBLE_EQ(clock.update(1.6, all(0.3), stance)[0], 1.0);
+    clock.update(1.65, all(0.3), swing);  // it swings
     // It lands at 1.9 s, 0.1 s before its extensor phase.
-    EXPECT_DOUBLE_EQ(clock.update(1.9, all(0.1), stance, restart)[0], restart ? 0.0 : 1.0);
-    EXPECT_DOUBLE_EQ(clock.update(1.95, all(0.05), stance, restart)[0], restart ? 0.0 : 1.0);
+    EXPECT_DOUBLE_EQ(clock.update(1.9, all(0.1), stance)[0], restart ? 0.0 : 1.0);
+    EXPECT_DOUBLE_EQ(clock.update(1.95, all(0.05), stance)[0], restart ? 0.0 : 1.0);
     // The extensor phase begins at 2.0 s: 0 in both, then time over the 0.6 s reference.
-    EXPECT_DOUBLE_EQ(clock.update(2.0, all(-0.1), stance, restart)[0], 0.0);
-    EXPECT_NEAR(clock.update(2.15, all(-0.4), stance, restart)[0], 0.25, 1e-12);
+    EXPECT_DOUBLE_EQ(clock.update(2.0, all(-0.1), stance)[0], 0.0);
+    EXPECT_NEAR(clock.update(2.15, all(-0.4), stance)[0], 0.25, 1e-12);
     // The next flexor phase, again in the stance law from the extensor phase: 1.
-    EXPECT_DOUBLE_EQ(clock.update(2.6, all(0.2), stance, restart)[0], 1.0);
+    EXPECT_DOUBLE_EQ(clock.update(2.6, all(0.2), stance)[0], 1.0);
   }
 }
 

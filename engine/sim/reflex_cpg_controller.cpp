@@ -20,7 +20,8 @@ ReflexCpgController::ReflexCpgController(muscle::MuscleSetSpec muscles, const Re
       rhythm_(spec.rhythm),
       pattern_(pattern_params(spec)),
       stance_(spec.reflex, spec.body_weight),
-      swing_gates_(spec.reflex) {
+      swing_gates_(spec.reflex),
+      extensor_clock_(spec.reflex.options.stance_sweep_early_stance) {
   for (int i = 0; i < muscle::kNumMuscles; ++i) {
     inputs_.optimal_length[i] = this->muscles().spec().muscles[i].params.l_opt;
     inputs_.max_force[i] = this->muscles().spec().muscles[i].params.f_max;
@@ -54,9 +55,7 @@ void ReflexCpgController::compute_stimulations(const body::Sensors& sensors, dou
   inputs_.stance = swing_gates_.update(stance, rhythm_.outputs(), sensors.time, load);
   pattern_.step(dt, reflex::pattern_formation_drive(rhythm_.outputs(), inputs_.stance,
                                                     spec_.reflex.options.pf_onset));
-  inputs_.stance_progress = extensor_clock_.update(
-      sensors.time, rhythm_.outputs(), inputs_.stance,
-      spec_.reflex.options.stance_sweep_early_stance == reflex::StanceSweepEarlyStance::restart);
+  inputs_.stance_progress = extensor_clock_.update(sensors.time, rhythm_.outputs(), inputs_.stance);
   inputs_.ground_force = sensors.foot_force;
   // Rates by difference of successive samples (0 at the first one).
   inputs_.torso_roll_rate = have_attitude_ ? (sensors.torso_roll - inputs_.torso_roll) / dt : 0.0;
