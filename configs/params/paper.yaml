@@ -133,6 +133,15 @@ parameters:
   lambda_EE: {value: 0.0}       # l_opt
   lambda_WF: {value: 0.0}       # l_opt
   lambda_WE: {value: 0.0}       # l_opt
+  swing_reach_onset: {value: 1.0}  # RG flexor-phase fraction; later the swing holds the reach set points (1 = off)
+  lambda_reach_IP: {value: 0.0} # l_opt; read only after swing_reach_onset
+  lambda_reach_BFA: {value: 0.0}  # l_opt
+  lambda_reach_BFP: {value: 0.0}  # l_opt
+  lambda_reach_VA: {value: 0.0} # l_opt
+  lambda_reach_SF: {value: 0.0} # l_opt
+  lambda_reach_SE: {value: 0.0} # l_opt
+  lambda_reach_EF: {value: 0.0} # l_opt
+  lambda_reach_EE: {value: 0.0} # l_opt
   G_tilt_roll: {value: 0.0}     # 1/rad; vestibular reflex: VA/EE + G x roll that lowers the leg's side
   G_tilt_pitch: {value: 0.0}    # 1/rad; VA/EE + G x pitch that lowers the leg's girdle
   G_tilt_roll_rate: {value: 0.0}  # s/rad; the same per rad/s of side drop

@@ -7,7 +7,7 @@ felis_library(felis_reflex
     sensor_signals.cpp
     stance_detector.cpp
     swing_gate.cpp
-    extensor_phase_clock.cpp
+    rg_phase_clock.cpp
     delay_line.cpp
     low_pass.cpp
     hindlimb_reflex.cpp
@@ -22,7 +22,7 @@ felis_test(felis_reflex_test
     sensor_signals_test.cpp
     stance_detector_test.cpp
     swing_gate_test.cpp
-    extensor_phase_clock_test.cpp
+    rg_phase_clock_test.cpp
     delay_line_test.cpp
     low_pass_test.cpp
     hindlimb_reflex_test.cpp

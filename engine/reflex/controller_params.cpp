@@ -172,6 +172,9 @@ void validate(const ControllerParams& params) {
   if (params.swing_min_airborne < 0.0) {
     throw std::invalid_argument("swing_min_airborne must not be negative");
   }
+  if (!(params.swing_reach_onset >= 0.0 && params.swing_reach_onset <= 1.0)) {
+    throw std::invalid_argument("swing_reach_onset must be in [0, 1] (1 = no reach)");
+  }
   // Negative stretch or velocity gains of the support reflexes would push a stretched muscle to
   // relax and an accelerating joint to speed up: refuse them rather than run a runaway.
   for (double gain : {params.G_stance_L, params.G_stance_V, params.G_stance_Lp, params.G_stance_Vp,

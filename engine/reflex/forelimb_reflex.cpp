@@ -101,13 +101,21 @@ std::array<double, 6> forelimb_swing_stimulation(const ForelimbInputs& in,
   s[fore::WE] = p.S0_WE + p.G_WE_Y * Y_wrist;
   // Eq 27: S_WF = S_0,WF + G_WF^Y (1 - Y_WF)
   s[fore::WF] = p.S0_WF + p.G_WF_Y * (1.0 - Y_wrist);
-  // Postural reflex of the swing leg (ours, 0 = printed; options.swing_posture).
+  // Postural reflex of the swing leg (ours, 0 = printed; options.swing_posture), or, for the
+  // shoulder and elbow, its reach set points late in the flexor phase (swing_reach_onset).
   const std::array<double, 6> own_Y{Y_shoulder, Y_shoulder, Y_elbow, Y_elbow, Y_wrist, Y_wrist};
   const std::array<double, 6> lambda{p.lambda_SF, p.lambda_SE, p.lambda_EF,
                                      p.lambda_EE, p.lambda_WF, p.lambda_WE};
-  for (int m = 0; m < 6; ++m)
-    s[m] += swing_posture_feedback(in.fibre_length[m], in.optimal_length[m], in.fibre_velocity[m],
-                                   in.Y, own_Y[m], lambda[m], p);
+  const std::array<double, 4> reach{p.lambda_reach_SF, p.lambda_reach_SE, p.lambda_reach_EF,
+                                    p.lambda_reach_EE};
+  const bool reaching = in_swing_reach(in.swing_progress, p);
+  for (int m = 0; m < 6; ++m) {
+    const bool reaches = reaching && m != fore::WF && m != fore::WE;
+    s[m] += reaches ? swing_reach_feedback(in.fibre_length[m], in.optimal_length[m],
+                                           in.fibre_velocity[m], reach[m], p)
+                    : swing_posture_feedback(in.fibre_length[m], in.optimal_length[m],
+                                             in.fibre_velocity[m], in.Y, own_Y[m], lambda[m], p);
+  }
   return clip_stimulations(s);
 }
 

@@ -76,12 +76,19 @@ std::array<double, 4> hindlimb_swing_stimulation(const HindlimbInputs& in,
   s[hind::VA] = p.S0_VA - p.G_VA_Y * Y_IP + p.C_VA;
   // Eq 15: S_BFP = S_0,BFP + G_BFP^y Y_BFP - C_BFP + G_BFP^F F_leg   (G_BFP^F here = G_BFP_FS)
   s[hind::BFP] = p.S0_BFP + p.G_BFP_Y * Y_BFP - p.C_BFP + p.G_BFP_FS * in.F_leg;
-  // Postural reflex of the swing leg (ours, 0 = printed; options.swing_posture).
+  // Postural reflex of the swing leg (ours, 0 = printed; options.swing_posture), or its reach set
+  // points late in the flexor phase (swing_reach_onset).
   const std::array<double, 4> own_Y{Y_IP, Y_IP, Y_BFP, Y_IP};
   const std::array<double, 4> lambda{p.lambda_IP, p.lambda_BFA, p.lambda_BFP, p.lambda_VA};
-  for (int m = 0; m < 4; ++m)
-    s[m] += swing_posture_feedback(in.fibre_length[m], in.optimal_length[m], in.fibre_velocity[m],
-                                   in.Y, own_Y[m], lambda[m], p);
+  const std::array<double, 4> reach{p.lambda_reach_IP, p.lambda_reach_BFA, p.lambda_reach_BFP,
+                                    p.lambda_reach_VA};
+  const bool reaching = in_swing_reach(in.swing_progress, p);
+  for (int m = 0; m < 4; ++m) {
+    s[m] += reaching ? swing_reach_feedback(in.fibre_length[m], in.optimal_length[m],
+                                            in.fibre_velocity[m], reach[m], p)
+                     : swing_posture_feedback(in.fibre_length[m], in.optimal_length[m],
+                                              in.fibre_velocity[m], in.Y, own_Y[m], lambda[m], p);
+  }
   return clip_stimulations(s);
 }
 

@@ -28,9 +28,12 @@ struct ReflexInputs {
   std::array<double, kNumMuscles> standing_length{};
   std::array<std::array<double, 2>, kNumLegs> Y{};  // [0, 1] PF_1, PF_2 output of each leg
   std::array<double, kNumLegs> rg_output{};         // [-] y_f - y_e of each leg's RG (G_RG_*)
-  // [0, 1] each leg's progress through its RG extensor phase (ExtensorPhaseClock; read only with
+  // [0, 1] each leg's progress through its RG extensor phase (RgPhaseClock; read only with
   // stance_sweep_H/F != 0).
   std::array<double, kNumLegs> stance_progress{0.5, 0.5, 0.5, 0.5};
+  // [0, 1] each leg's progress through its RG flexor phase (RgPhaseClock; read only with
+  // swing_reach_onset < 1).
+  std::array<double, kNumLegs> swing_progress{};
   // Support feedback (G_VA_Fplus, G_EE_Fplus, G_stance_L/V); unread while those gains are 0.
   std::array<double, kNumMuscles> muscle_force{};    // [N] MTU force, flat muscle order
   std::array<double, kNumMuscles> max_force{};       // [N] F_max, flat muscle order (> 0)

@@ -76,4 +76,10 @@ double swing_posture_feedback(double fibre_length, double optimal_length, double
   return p.G_swing_L * (fibre_length / optimal_length - 1.0 - shift) + velocity_term;
 }
 
+double swing_reach_feedback(double fibre_length, double optimal_length, double fibre_velocity,
+                            double lambda_reach, const ControllerParams& p) {
+  return p.G_swing_L * (fibre_length / optimal_length - 1.0 - lambda_reach) +
+         p.G_swing_V * fibre_velocity / optimal_length;
+}
+
 }  // namespace felis::reflex

@@ -58,6 +58,14 @@ double swing_posture_feedback(double fibre_length, double optimal_length, double
                               const std::array<double, 2>& Y, double Y_m, double lambda,
                               const ControllerParams& params);
 
+// The swing reach's postural reflex of one muscle (swing_reach_onset): G_swing_L (l_CE / l_opt - 1
+// - lambda_reach) + G_swing_V v_CE / l_opt, whatever options.swing_posture.
+double swing_reach_feedback(double fibre_length, double optimal_length, double fibre_velocity,
+                            double lambda_reach, const ControllerParams& params);
+// True once a leg is further than swing_reach_onset through its RG flexor phase.
+inline bool in_swing_reach(double swing_progress, const ControllerParams& params) {
+  return swing_progress > params.swing_reach_onset;
+}
 // The vestibular support term of VA / EE in stance: G_tilt_roll side_drop + G_tilt_roll_rate
 // side_drop_rate + G_tilt_pitch girdle_drop + G_tilt_pitch_rate girdle_drop_rate, for any limb
 // inputs with those four fields.

@@ -311,6 +311,57 @@ TEST(SupportFeedback, HeldSwingPostureKeepsTheWholeShift) {
   EXPECT_NEAR(s[hind::VA], 0.1 + 10 * 0.02, kTol);  // lambda_VA = 0: the plain reflex
 }
 
+// The swing reach: past swing_reach_onset of the flexor phase the hip and knee muscles hold
+// lambda_reach_m instead of their held set points (strictly past: at the onset itself, held).
+TEST(SupportFeedback, SwingReachReplacesTheHeldSetPointsAfterItsOnset) {
+  ControllerParams p = swing_posture_params(SwingPosture::held);
+  p.swing_reach_onset = 0.6;
+  p.lambda_reach_IP = 0.05;           // IP let out to its current length: the hip stops flexing
+  p.lambda_reach_BFP = -0.02;         // BFP pulled 2 % shorter
+  p.lambda_reach_VA = 0.02;           // VA let out to its current length
+  HindlimbInputs in = hind_inputs();  // IP: l/l_opt - 1 = +0.05; BFP: 0; VA: +0.02
+  in.Y = {0.0, 0.0};
+  for (double progress : {0.0, 0.6}) {  // held, as in HeldSwingPostureKeepsTheWholeShift
+    in.swing_progress = progress;
+    const auto s = hindlimb_swing_stimulation(in, p);
+    EXPECT_NEAR(s[hind::IP], 1.0, kTol);
+    EXPECT_NEAR(s[hind::BFP], kMinStimulation, kTol);
+    EXPECT_NEAR(s[hind::VA], 0.1 + 10 * 0.02, kTol);
+  }
+  in.swing_progress = 0.61;
+  const auto s = hindlimb_swing_stimulation(in, p);
+  EXPECT_NEAR(s[hind::IP], 0.1 + 10 * (0.05 - 0.05), kTol);
+  EXPECT_NEAR(s[hind::BFP], 0.1 + 10 * (0.0 + 0.02), kTol);
+  EXPECT_NEAR(s[hind::VA], 0.1 + 10 * (0.02 - 0.02), kTol);
+  EXPECT_NEAR(s[hind::BFA], kMinStimulation, kTol);  // lambda_reach_BFA = 0: 0.1 - 0.5 -> floor
+}
+
+// In the forelimb the reach moves the shoulder and elbow muscles only; the wrists keep their
+// held set points.
+TEST(SupportFeedback, ForelimbSwingReachLeavesTheWrists) {
+  ControllerParams p = quiet_params();
+  p.G_SF_Y = p.G_SE_Y = p.G_EE_Y = p.G_EF_Y = p.G_WE_Y = p.G_WF_Y = 0.0;
+  p.G_SF_L = p.G_SE_L = p.G_EE_L = p.G_EF_L = 0.0;
+  p.options.swing_posture = SwingPosture::held;
+  p.G_swing_L = 10.0;
+  p.lambda_EE = 0.03;   // held: EE let out (elbow flexed)
+  p.lambda_WE = -0.02;  // held: WE pulled shorter
+  p.swing_reach_onset = 0.5;
+  p.lambda_reach_EE = -0.03;  // reach: EE pulled shorter (elbow extends)
+  p.lambda_reach_SF = -0.01;
+  ForelimbInputs in = fore_inputs_at_optimum();  // every term G (0 - lambda)
+  in.swing_progress = 0.2;
+  auto s = forelimb_swing_stimulation(in, p);
+  EXPECT_NEAR(s[fore::EE], kMinStimulation, kTol);  // 0.1 - 0.3 -> floor
+  EXPECT_NEAR(s[fore::WE], 0.1 + 10 * 0.02, kTol);
+  EXPECT_NEAR(s[fore::SF], 0.1, kTol);
+  in.swing_progress = 0.9;
+  s = forelimb_swing_stimulation(in, p);
+  EXPECT_NEAR(s[fore::EE], 0.1 + 10 * 0.03, kTol);
+  EXPECT_NEAR(s[fore::SF], 0.1 + 10 * 0.01, kTol);
+  EXPECT_NEAR(s[fore::WE], 0.1 + 10 * 0.02, kTol);  // unchanged
+}
+
 TEST(SupportFeedback, ControllerRoutesAttitudeRatesLikeTheAngles) {
   ControllerParams p = quiet_params();
   p.G_tilt_roll_rate = 0.5;

@@ -21,7 +21,7 @@ ReflexCpgController::ReflexCpgController(muscle::MuscleSetSpec muscles, const Re
       pattern_(pattern_params(spec)),
       stance_(spec.reflex, spec.body_weight),
       swing_gates_(spec.reflex),
-      extensor_clock_(spec.reflex.options.stance_sweep_early_stance) {
+      phase_clock_(spec.reflex.options.stance_sweep_early_stance) {
   for (int i = 0; i < muscle::kNumMuscles; ++i) {
     inputs_.optimal_length[i] = this->muscles().spec().muscles[i].params.l_opt;
     inputs_.max_force[i] = this->muscles().spec().muscles[i].params.f_max;
@@ -37,7 +37,7 @@ void ReflexCpgController::reset_controller(const body::Sensors&) {
   reflex_.reset();  // rebuilt, with fresh delay lines, at the first step
   stance_.reset();
   swing_gates_.reset();
-  extensor_clock_.reset();
+  phase_clock_.reset();
   have_attitude_ = false;
 }
 
@@ -55,7 +55,8 @@ void ReflexCpgController::compute_stimulations(const body::Sensors& sensors, dou
   inputs_.stance = swing_gates_.update(stance, rhythm_.outputs(), sensors.time, load);
   pattern_.step(dt, reflex::pattern_formation_drive(rhythm_.outputs(), inputs_.stance,
                                                     spec_.reflex.options.pf_onset));
-  inputs_.stance_progress = extensor_clock_.update(sensors.time, rhythm_.outputs(), inputs_.stance);
+  inputs_.stance_progress = phase_clock_.update(sensors.time, rhythm_.outputs(), inputs_.stance);
+  inputs_.swing_progress = phase_clock_.swing_progress();
   inputs_.ground_force = sensors.foot_force;
   // Rates by difference of successive samples (0 at the first one).
   inputs_.torso_roll_rate = have_attitude_ ? (sensors.torso_roll - inputs_.torso_roll) / dt : 0.0;

@@ -8,8 +8,8 @@
 
 #include "engine/neural/pattern_formation.hpp"
 #include "engine/neural/rhythm_generator.hpp"
-#include "engine/reflex/extensor_phase_clock.hpp"
 #include "engine/reflex/reflex_controller.hpp"
+#include "engine/reflex/rg_phase_clock.hpp"
 #include "engine/reflex/stance_detector.hpp"
 #include "engine/reflex/swing_gate.hpp"
 #include "engine/sim/muscle_driven_controller.hpp"
@@ -47,7 +47,7 @@ class ReflexCpgController final : public MuscleDrivenController {
   std::unique_ptr<reflex::ReflexController> reflex_;  // built at the first step (needs dt)
   reflex::LegStanceDetectors stance_;
   reflex::LegSwingGates swing_gates_;
-  reflex::ExtensorPhaseClock extensor_clock_;  // the stance sweep's clock
+  reflex::RgPhaseClock phase_clock_;  // the stance sweep's clock
   reflex::ReflexInputs inputs_;
   bool have_attitude_ = false;  // inputs_ holds a previous roll/pitch sample
 };
