@@ -1,0 +1,144 @@
+# Stage 21's search space (configs/optimize/walk_stage21.yaml): stage 15's answer
+# (results/optimization/walk_stage15/best.yaml, the shipped set) with 38 of its parameters free
+# (the swing and stance set points, the stance sweeps and stretch gains, the roll reflex, VA's and
+# EE's load gains, the eight gains that shared_table_rows: independent must free) and the others
+# fixed at its values, plus the swing's reach (swing_reach_onset, lambda_reach_*; docs/model.md
+# "Swing reach"), started at stage 15's held swing set points so the
+# start walks exactly as stage 15. Why: a trace study of the walk at 0.30-0.35 m/s (stage 15 with
+# a stronger hip sweep) found every fall begins with a forepaw that lands only 2 cm ahead of its
+# shoulder and is overrun by the body; the swing held its lifted posture until touch-down, so the
+# forelimb could not reach forward. Fewer free values than stage 15's 92 let the 16-candidate
+# CMA-ES adapt in 16 generations.
+parameters:
+  phi_1_H: {value: 14.3082908602235, paper: 0.034}
+  phi_2_H: {value: 19.318824109984288, paper: 0.23}
+  phi_1_F: {value: -14.609750158711373, paper: 3.934}
+  phi_2_F: {value: 1.1667286721234875, paper: 0.0143}
+  psi_1_H: {value: 57.05251055102951, paper: 13.234}
+  psi_2_H: {value: 38.41070599103188, paper: 29.756}
+  psi_1_F: {value: 25.491665919467707, paper: 1.32}
+  psi_2_F: {value: 50.283971741080094, paper: 32.12}
+  G_BFA_F: {value: 1.6065481896902125, paper: 3.455}
+  G_IP_F: {value: 1.8068331166532354, range: [0, 4]}
+  G_BFA_L: {value: 896.4742436498977, paper: 1080}
+  G_IP_L: {value: 912.4291045781926, range: [0, 1100]}
+  l_off_BFA: {value: 0.000322494989566759, paper: 0.000247}
+  l_off_IP: {value: 0.000247}
+  G_BFP_F: {value: 1.3044689422581623, paper: 3.51}
+  G_VA_F: {value: 0.7717977660581722, range: [0, 3]}
+  C_BFP_s: {value: 0.1170039481744776, paper: 0.9846}
+  G_BFA_Y: {value: 0.5018601569615706}
+  G_IP_Y: {value: 0.16319322388548954}
+  G_BFA_LS: {value: 205.79415634202212, paper: 238.2}
+  G_IP_LS: {value: 102.6688998033039, range: [0, 400]}
+  G_VA_Y: {value: 0.2666916168710166, paper: 0.836}
+  C_VA: {value: 0, paper: 0.161}
+  G_BFP_Y: {value: 0.8822573864067924, paper: 0.242}
+  C_BFP: {value: 0.017536970742921473, paper: 0.199}
+  G_BFP_FS: {value: 0.13358710321782813, paper: 0.379}
+  G_SF_F: {value: 6.0584354052575256, paper: 6.952}
+  G_SF_L: {value: 95.91942842430686, paper: 50.2}
+  G_SE_L: {value: 52.93405354348589, range: [50, 150]}
+  l_off_SF: {value: 0.00029356249771320207, paper: 7.3e-05}
+  G_SF_FA: {value: 2.651836004477652, paper: 2.02}
+  G_SE_F: {value: 119.30733725463755, paper: 255.199}
+  G_EE_F: {value: 0.7303887424721073, range: [0, 7]}
+  C_EE: {value: 0.9112526328198296, paper: 0.73}
+  G_WF_F: {value: 0.9169055548186789}
+  C_WF: {value: 0.31615921460195373, paper: 0.2058}
+  G_SF_Y: {value: 0.1334998409176128, paper: 0.009}
+  G_SE_Y: {value: 0.07157743834104914, range: [0, 1]}
+  G_EF_Y: {value: 0.3562665510283706, paper: 0.017}
+  G_EE_Y: {value: 0.24534834922364304, range: [0, 1]}
+  G_EF_L: {value: 151.40519068227607, paper: 543.8}
+  G_EE_L: {value: 435.4730561556818, range: [0, 800]}
+  l_off_EF: {value: 0}
+  G_WF_Y: {value: 0.3684404058740928, paper: 0.095}
+  G_WE_Y: {value: 0, range: [0, 1]}
+  S0_IP: {value: 0.034130713157972566}
+  S0_BFA: {value: 0.3314956855399266}
+  S0_BFP: {value: 0.2165820245018542}
+  S0_VA: {value: 0.30982207845428644}
+  S0_SF: {value: 0.053664339982976046}
+  S0_SE: {value: 0.06750127233043964}
+  S0_EF: {value: 0.3547373219801422}
+  S0_EE: {value: 0.38814176321113153}
+  S0_WF: {value: 0.2268416292770766}
+  S0_WE: {value: 0.052505148430151166}
+  G_VA_Fplus: {value: 0}
+  G_EE_Fplus: {value: 0.24457149334415285}
+  G_stance_L: {value: 31.079988905793694, range: [5, 100]}
+  G_stance_V: {value: 0.3410620229175665}
+  G_stance_Lp: {value: 35.0234620219669, range: [0, 60]}
+  G_stance_Vp: {value: 0.3543480905627774}
+  G_swing_L: {value: 8.536545969392346, range: [5, 80]}
+  G_swing_V: {value: 0.7405082439970537, range: [0, 2]}
+  G_tilt_roll: {value: 21.992471783291744, range: [0, 80]}
+  G_tilt_pitch: {value: 3.181828936226457}
+  swing_onset_rg: {value: 0.3}
+  swing_onset_unload: {value: 0.1774075354039572}
+  stance_F_on: {value: 0.05}
+  stance_F_off: {value: 0.02}
+  force_delay: {value: 0}
+  length_delay: {value: 0}
+  velocity_filter_tau: {value: 0.01}
+  swing_onset_delay: {value: 0.2}
+  swing_onset_unload_timeout: {value: 0.0767262205150273}
+  lambda_IP: {value: -0.07843777921137542, range: [-0.2, 0]}
+  lambda_BFA: {value: 0.08773074758705292, range: [0, 0.2]}
+  lambda_VA: {value: 0.1311639745985127, range: [0, 0.2]}
+  lambda_BFP: {value: -0.12623381415180895, range: [-0.2, 0.05]}
+  lambda_SF: {value: -0.12391835622995886, range: [-0.2, 0.02]}
+  lambda_SE: {value: 0.023451610803155904, range: [-0.05, 0.2]}
+  lambda_EF: {value: -0.27317541249440674, range: [-0.4, 0]}
+  lambda_EE: {value: 0.043083189704991684, range: [0, 0.4]}
+  lambda_WF: {value: 0.08848273152742, range: [-0.2, 0.2]}
+  lambda_WE: {value: -0.18675765447154646, range: [-0.2, 0.2]}
+  lambda_stance_IP: {value: -0.06872677339392938, range: [-0.15, 0.15]}
+  lambda_stance_BFA: {value: -0.10126192001113214, range: [-0.2, 0.1]}
+  lambda_stance_BFP: {value: 0.05532746361597866, range: [-0.15, 0.15]}
+  lambda_stance_VA: {value: -0.019467864157626205, range: [-0.15, 0]}
+  lambda_stance_SF: {value: 0.03912782044662957, range: [-0.15, 0.15]}
+  lambda_stance_SE: {value: 0.08837241996275451, range: [-0.15, 0.15]}
+  lambda_stance_EF: {value: -0.04249971913958419, range: [-0.15, 0.15]}
+  lambda_stance_EE: {value: -0.02959077059719832, range: [-0.15, 0]}
+  lambda_stance_WF: {value: -0.013358746459697923, range: [-0.15, 0.15]}
+  lambda_stance_WE: {value: -0.07867219489806532, range: [-0.15, 0.15]}
+  forelimb_own_load_A: {value: 0.15392471342104178}
+  stance_sweep_H: {value: 0.02405165683385649, range: [0, 0.3]}
+  stance_sweep_F: {value: 0.003272046887399208, range: [0, 0.2]}
+  G_tilt_roll_rate: {value: 1.9586920422030563, range: [0, 8]}
+  G_tilt_pitch_rate: {value: 0.06998742085092921}
+  swing_reach_onset: {value: 0.6, range: [0.2, 1]}
+  lambda_reach_IP: {value: -0.07843777921137542, range: [-0.35, 0.35]}
+  lambda_reach_BFA: {value: 0.08773074758705292, range: [-0.35, 0.35]}
+  lambda_reach_BFP: {value: -0.12623381415180895, range: [-0.35, 0.35]}
+  lambda_reach_VA: {value: 0.1311639745985127, range: [-0.35, 0.35]}
+  lambda_reach_SF: {value: -0.12391835622995886, range: [-0.35, 0.35]}
+  lambda_reach_SE: {value: 0.023451610803155904, range: [-0.35, 0.35]}
+  lambda_reach_EF: {value: -0.27317541249440674, range: [-0.35, 0.35]}
+  lambda_reach_EE: {value: 0.043083189704991684, range: [-0.35, 0.35]}
+options:
+  stretch_force_combination: product
+  interlimb_force_combination: product
+  ip_stance_feedback_sign: negative
+  ip_stance_offset: l_off_BFA
+  se_length_source: SF
+  ee_symbols: own
+  ee_swing_offset: printed
+  force_measure: body_weight
+  length_measure: deviation
+  stretch_rectification: positive_part
+  pf_IP: Y1
+  pf_BFP: Y2
+  pf_shoulder: Y1
+  pf_elbow: Y2
+  pf_wrist: Y2
+  shared_table_rows: independent
+  stance_threshold_unit: body_weight
+  swing_onset: cpg
+  swing_posture: held
+  swing_end: burst
+  stretch_reference: standing
+  swing_onset_gate: unload
+  ef_swing_drive: excitatory
