@@ -31,10 +31,13 @@ felis_test(optimize_command_test SOURCES optimize_loader_test.cpp optimize_comma
            DEPS felis_optimize_command)
 
 # Every file in configs/ (and the optimiser's committed answers) through `felis validate`.
+# Each optimise file loads its scenarios at both ends of every free key, and each load times the
+# RG network (about 3 s an optimise file in Release): 43 s in Release, 214-230 s under ASan +
+# UBSan with a search running on the same 2 cores (2026-12-20), hence the long timeout.
 add_test(NAME validate_configs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_configs_test.sh $<TARGET_FILE:felis>
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(validate_configs PROPERTIES TIMEOUT 300)
+set_tests_properties(validate_configs PROPERTIES TIMEOUT 900)
 
 # Issue 15: a `felis run` killed with SIGTERM or SIGINT leaves no temporary file.
 add_test(NAME run_killed_leaves_no_temporary
