@@ -1,0 +1,139 @@
+# Made by: felis optimize configs/optimize/walk_stage23.yaml
+# (any --threads, with or without --mpi: the same bytes)
+# felis optimize 'walk_stage23': CMA-ES, the best candidate evaluated in the whole run.
+# cost = 1353.286817426564, walk.survival = 0, slow.survival = 0, trot.survival = 0, walk.phase_error = 0.10546148121730559, slow.phase_error = 0.09035243503935098, trot.phase_error = 0.006998232884420086, walk.steady_speed = 0.22784841498551286, slow.steady_speed = 0.18254325100670024, trot.steady_speed = 0.242431295950009, speed_order[walk>slow] = 0.00033064877286242966, speed_order[trot>walk] = 0.04237922278188205, slow.cycle = 0.6650000000002221, walk.cycle = 0.8350000000010205, trot.cycle = 0.5149999999997146, walk.stride_length = 0.19025342651313576, slow.stride_length = 0.1213912619194962, walk.duty_factor = 0.7557654904140039, slow.duty_factor = 0.7449291469852737, trot.duty_factor = 0.7932759099749931, walk.foot_clearance = 0.008191700534288632, slow.foot_clearance = 0.007107135286068353, trot.foot_clearance = 0.007023303940595668, walk.forward_fraction = 0.975, slow.forward_fraction = 0.925, trot.forward_fraction = 1, walk.short_liftoffs = 71, slow.short_liftoffs = 48, trot.short_liftoffs = 35
+# Generation 12, seed 23, population 16.
+# Wall time and machine: run.yaml in the run's output folder (results/optimization/walk_stage23/ by default).
+parameters:
+  phi_1_H: {value: 14.3082908602235, paper: 0.034}
+  phi_2_H: {value: 19.318824109984288, paper: 0.23}
+  phi_1_F: {value: -14.609750158711373, paper: 3.934}
+  phi_2_F: {value: 1.1667286721234875, paper: 0.0143}
+  psi_1_H: {value: 57.05251055102951, paper: 13.234}
+  psi_2_H: {value: 38.41070599103188, paper: 29.756}
+  psi_1_F: {value: 25.491665919467707, paper: 1.32}
+  psi_2_F: {value: 50.283971741080094, paper: 32.12}
+  G_BFA_F: {value: 1.6065481896902125, paper: 3.455}
+  G_IP_F: {value: 1.890791371465559, range: [0, 4]}
+  G_BFA_L: {value: 896.4742436498977, paper: 1080}
+  G_IP_L: {value: 908.9532940746668, range: [0, 1100]}
+  l_off_BFA: {value: 0.000322494989566759, paper: 0.000247}
+  l_off_IP: {value: 0.000247}
+  G_BFP_F: {value: 1.3044689422581623, paper: 3.51}
+  G_VA_F: {value: 0.849605152893321, range: [0, 3]}
+  C_BFP_s: {value: 0.1170039481744776, paper: 0.9846}
+  G_BFA_Y: {value: 0.5018601569615706}
+  G_IP_Y: {value: 0.16319322388548954}
+  G_BFA_LS: {value: 205.79415634202212, paper: 238.2}
+  G_IP_LS: {value: 99.86917279776458, range: [0, 400]}
+  G_VA_Y: {value: 0.2666916168710166, paper: 0.836}
+  C_VA: {value: 0, paper: 0.161}
+  G_BFP_Y: {value: 0.8822573864067924, paper: 0.242}
+  C_BFP: {value: 0.017536970742921473, paper: 0.199}
+  G_BFP_FS: {value: 0.13358710321782813, paper: 0.379}
+  G_SF_F: {value: 6.0584354052575256, paper: 6.952}
+  G_SF_L: {value: 95.91942842430686, paper: 50.2}
+  G_SE_L: {value: 54.515551421162414, range: [50, 150]}
+  l_off_SF: {value: 0.00029356249771320207, paper: 7.3e-05}
+  G_SF_FA: {value: 2.651836004477652, paper: 2.02}
+  G_SE_F: {value: 119.30733725463755, paper: 255.199}
+  G_EE_F: {value: 1.0602205655757204, range: [0, 7]}
+  C_EE: {value: 0.9112526328198296, paper: 0.73}
+  G_WF_F: {value: 0.9169055548186789}
+  C_WF: {value: 0.31615921460195373, paper: 0.2058}
+  G_SF_Y: {value: 0.1334998409176128, paper: 0.009}
+  G_SE_Y: {value: 0.07195922112338579, range: [0, 1]}
+  G_EF_Y: {value: 0.3562665510283706, paper: 0.017}
+  G_EE_Y: {value: 0.2139556600871395, range: [0, 1]}
+  G_EF_L: {value: 151.40519068227607, paper: 543.8}
+  G_EE_L: {value: 440.59832925254267, range: [0, 800]}
+  l_off_EF: {value: 0}
+  G_WF_Y: {value: 0.3684404058740928, paper: 0.095}
+  G_WE_Y: {value: 0.008360524234518302, range: [0, 1]}
+  S0_IP: {value: 0.034130713157972566}
+  S0_BFA: {value: 0.3314956855399266}
+  S0_BFP: {value: 0.2165820245018542}
+  S0_VA: {value: 0.30982207845428644}
+  S0_SF: {value: 0.053664339982976046}
+  S0_SE: {value: 0.06750127233043964}
+  S0_EF: {value: 0.3547373219801422}
+  S0_EE: {value: 0.38814176321113153}
+  S0_WF: {value: 0.2268416292770766}
+  S0_WE: {value: 0.052505148430151166}
+  G_VA_Fplus: {value: 0}
+  G_EE_Fplus: {value: 0.24457149334415285}
+  G_stance_L: {value: 29.63045356662224, range: [5, 100]}
+  G_stance_V: {value: 0.3410620229175665}
+  G_stance_Lp: {value: 34.88564572165932, range: [0, 60]}
+  G_stance_Vp: {value: 0.3543480905627774}
+  G_swing_L: {value: 6.7254139874769026, range: [5, 80]}
+  G_swing_V: {value: 0.6959976125134876, range: [0, 2]}
+  G_tilt_roll: {value: 23.592323644581413, range: [0, 80]}
+  G_tilt_pitch: {value: 3.181828936226457}
+  swing_onset_rg: {value: 0.3}
+  swing_onset_unload: {value: 0.1774075354039572}
+  stance_F_on: {value: 0.05}
+  stance_F_off: {value: 0.02}
+  force_delay: {value: 0}
+  length_delay: {value: 0}
+  velocity_filter_tau: {value: 0.01}
+  swing_onset_delay: {value: 0.2}
+  swing_onset_unload_timeout: {value: 0.0767262205150273}
+  lambda_IP: {value: -0.08480244519195772, range: [-0.2, 0]}
+  lambda_BFA: {value: 0.0773848911600741, range: [0, 0.2]}
+  lambda_VA: {value: 0.13492455053104807, range: [0, 0.2]}
+  lambda_BFP: {value: -0.12421853272382347, range: [-0.2, 0.05]}
+  lambda_SF: {value: -0.12267687154522235, range: [-0.2, 0.02]}
+  lambda_SE: {value: 0.026103499736979216, range: [-0.05, 0.2]}
+  lambda_EF: {value: -0.2748552040872332, range: [-0.4, 0]}
+  lambda_EE: {value: 0.019394974798409015, range: [0, 0.4]}
+  lambda_WF: {value: 0.07813234609928615, range: [-0.2, 0.2]}
+  lambda_WE: {value: -0.19147554452900958, range: [-0.2, 0.2]}
+  lambda_stance_IP: {value: -0.06367307638053292, range: [-0.15, 0.15]}
+  lambda_stance_BFA: {value: -0.10010977503004362, range: [-0.2, 0.1]}
+  lambda_stance_BFP: {value: 0.06457487620972673, range: [-0.15, 0.15]}
+  lambda_stance_VA: {value: -0.013125845851775541, range: [-0.15, 0]}
+  lambda_stance_SF: {value: 0.04341226478548278, range: [-0.15, 0.15]}
+  lambda_stance_SE: {value: 0.0767307055464846, range: [-0.15, 0.15]}
+  lambda_stance_EF: {value: -0.04515186961289197, range: [-0.15, 0.15]}
+  lambda_stance_EE: {value: -0.04185917572744228, range: [-0.15, 0]}
+  lambda_stance_WF: {value: -0.012309008918816589, range: [-0.15, 0.15]}
+  lambda_stance_WE: {value: -0.08285709544190335, range: [-0.15, 0.15]}
+  forelimb_own_load_A: {value: 0.15392471342104178}
+  stance_sweep_H: {value: 0.022788814798808347, range: [0, 0.3]}
+  stance_sweep_F: {value: 0.008245098938679273, range: [0, 0.2]}
+  G_tilt_roll_rate: {value: 2.4024308778371606, range: [0, 8]}
+  G_tilt_pitch_rate: {value: 0.06998742085092921}
+  swing_reach_onset: {value: 0.6187864183742908, range: [0.2, 1]}
+  lambda_reach_IP: {value: -0.08669773204965288, range: [-0.35, 0.35]}
+  lambda_reach_BFA: {value: 0.08625138759637892, range: [-0.35, 0.35]}
+  lambda_reach_BFP: {value: -0.12466176039499832, range: [-0.35, 0.35]}
+  lambda_reach_VA: {value: 0.09904746250620441, range: [-0.35, 0.35]}
+  lambda_reach_SF: {value: -0.14822920697086941, range: [-0.35, 0.35]}
+  lambda_reach_SE: {value: 0.018228169298478644, range: [-0.35, 0.35]}
+  lambda_reach_EF: {value: -0.27072062075298986, range: [-0.35, 0.35]}
+  lambda_reach_EE: {value: 0.049864940018385845, range: [-0.35, 0.35]}
+options:
+  stretch_force_combination: product
+  interlimb_force_combination: product
+  ip_stance_feedback_sign: negative
+  ip_stance_offset: l_off_BFA
+  se_length_source: SF
+  ee_symbols: own
+  ee_swing_offset: printed
+  force_measure: body_weight
+  length_measure: deviation
+  stretch_rectification: positive_part
+  pf_IP: Y1
+  pf_BFP: Y2
+  pf_shoulder: Y1
+  pf_elbow: Y2
+  pf_wrist: Y2
+  shared_table_rows: independent
+  stance_threshold_unit: body_weight
+  swing_onset: cpg
+  swing_posture: held
+  swing_end: burst
+  stretch_reference: standing
+  swing_onset_gate: unload
+  ef_swing_drive: excitatory
