@@ -172,6 +172,36 @@ TEST(LoadOptimizeSpec, ReadsACmaesGaitSearch) {
   EXPECT_EQ(spec.instances->dimension(), spec.free_parameters.size());
 }
 
+// A free key starts at the value the scenario file gives it, also when a `base:` file writes it:
+// here the stage file sets only the period, and drive and stance fraction come from walk.yaml.
+// The expected starts are what the scenario loader reads from the same file.
+TEST(LoadOptimizeSpec, AFreeKeyStartsAtTheValueOfTheScenariosBaseFile) {
+  const fs::path scenario =
+      write_config("based_walk.yaml", "base: " + (kConfigs / "walk.yaml").string() +
+                                          "\ncontroller:\n  cpg:\n    period: 0.9\n");
+  const std::string configs = kConfigs.string();
+  const fs::path file =
+      write_config("based.yaml",
+                   "name: based\nalgorithm: cmaes\nobjective: gait\npopulation: 8\n"
+                   "generations: 2\nseed: 3\nduration: 0.3\nscenarios: [" +
+                       scenario.string() + "]\nparameters: " + configs +
+                       "/params/optimized.yaml\n"
+                       "free:\n  walk.controller.cpg.period: [0.8, 1.3]\n"
+                       "  walk.controller.cpg.drive: [0.7, 1.6]\n"
+                       "  walk.controller.cpg.stance_fraction: [0.45, 0.65]\n"
+                       "terms:\n  - {measure: survival}\n");
+  const OptimizeSpec spec = load_optimize_spec(file);
+  const std::size_t n = spec.free_parameters.size();
+  ASSERT_GE(n, 3u);
+  const auto& cpg = spec.scenarios[0].controller.cpg;
+  EXPECT_DOUBLE_EQ(spec.free_parameters[n - 3].value, 0.9);
+  EXPECT_DOUBLE_EQ(spec.free_parameters[n - 2].value, cpg.drive);
+  EXPECT_DOUBLE_EQ(spec.free_parameters[n - 1].value, cpg.stance_fraction);
+  // walk.yaml's own values, not the middles of the ranges (1.15 and 0.55).
+  EXPECT_NE(cpg.drive, 1.15);
+  EXPECT_NE(cpg.stance_fraction, 0.55);
+}
+
 TEST(LoadOptimizeSpec, GaitSearchMistakesAreRefusedAtTheirPlace) {
   struct Case {
     std::string name, text, expected;

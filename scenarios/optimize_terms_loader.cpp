@@ -187,9 +187,11 @@ std::vector<std::vector<std::string>> read_variants(const MapReader& root) {
 
 namespace {
 
-// The number written at a dotted key of a YAML file, if any.
+// The number written at a dotted key of a YAML file or of its base files, if any.
 std::optional<double> value_in_file(const std::filesystem::path& file, const std::string& key) {
-  YAML::Node node = YAML::LoadFile(file.string());
+  // Through Document::load, so that a value a `base:` file writes counts: a stage's scenario file
+  // that only changes the period must start the other free keys at its base's values.
+  YAML::Node node = config::Document::load(file).root().node();
   std::size_t begin = 0;
   while (true) {
     const std::size_t dot = key.find('.', begin);
