@@ -134,6 +134,16 @@ const std::string kTerms =
     "  - {measure: steady_speed, scenarios: [walk], band: [0.3, 0.8], tolerance: 0.01}\n"
     "  - {measure: speed_order, faster: trot, slower: walk, factor: 1.25, weight: 50}\n";
 
+// A CMA-ES gait search of one scenario file with the given `free:` block and a survival term.
+std::string one_scenario_search(const std::string& name, const fs::path& scenario,
+                                const std::string& free_block) {
+  return "name: " + name +
+         "\nalgorithm: cmaes\nobjective: gait\npopulation: 8\ngenerations: 2\nseed: 3\n"
+         "duration: 0.3\nscenarios: [" +
+         scenario.string() + "]\nparameters: " + kConfigs.string() + "/params/optimized.yaml\n" +
+         free_block + "terms:\n  - {measure: survival}\n";
+}
+
 TEST(LoadOptimizeSpec, ReadsACmaesGaitSearch) {
   const fs::path file = write_config(
       "gait.yaml", gait_file("cmaes: {sigma0: 0.05, restarts: ipop, max_restarts: 3}\n"
@@ -179,17 +189,11 @@ TEST(LoadOptimizeSpec, AFreeKeyStartsAtTheValueOfTheScenariosBaseFile) {
   const fs::path scenario =
       write_config("based_walk.yaml", "base: " + (kConfigs / "walk.yaml").string() +
                                           "\ncontroller:\n  cpg:\n    period: 0.9\n");
-  const std::string configs = kConfigs.string();
-  const fs::path file =
-      write_config("based.yaml",
-                   "name: based\nalgorithm: cmaes\nobjective: gait\npopulation: 8\n"
-                   "generations: 2\nseed: 3\nduration: 0.3\nscenarios: [" +
-                       scenario.string() + "]\nparameters: " + configs +
-                       "/params/optimized.yaml\n"
-                       "free:\n  walk.controller.cpg.period: [0.8, 1.3]\n"
-                       "  walk.controller.cpg.drive: [0.7, 1.6]\n"
-                       "  walk.controller.cpg.stance_fraction: [0.45, 0.65]\n"
-                       "terms:\n  - {measure: survival}\n");
+  const fs::path file = write_config(
+      "based.yaml", one_scenario_search("based", scenario,
+                                        "free:\n  walk.controller.cpg.period: [0.8, 1.3]\n"
+                                        "  walk.controller.cpg.drive: [0.7, 1.6]\n"
+                                        "  walk.controller.cpg.stance_fraction: [0.45, 0.65]\n"));
   const OptimizeSpec spec = load_optimize_spec(file);
   const std::size_t n = spec.free_parameters.size();
   ASSERT_GE(n, 3u);
@@ -247,14 +251,9 @@ TEST(LoadOptimizeSpec, ScenarioFilesEditedDuringTheSearchChangeNothing) {
                                                              "/walk.yaml\n"
                                                              "name: walk\n"
                                                              "terrain: {friction: 0.8}\n");
-  const fs::path file =
-      write_config("edited.yaml",
-                   "name: edited\nalgorithm: cmaes\nobjective: gait\npopulation: 8\n"
-                   "generations: 2\nseed: 3\nduration: 0.3\nscenarios: [" +
-                       walk.string() + "]\nparameters: " + configs +
-                       "/params/optimized.yaml\n"
-                       "free: {walk.controller.cpg.period: [0.8, 1.3]}\n"
-                       "terms:\n  - {measure: survival}\n");
+  const fs::path file = write_config(
+      "edited.yaml",
+      one_scenario_search("edited", walk, "free: {walk.controller.cpg.period: [0.8, 1.3]}\n"));
   const OptimizeSpec spec = load_optimize_spec(file);
   std::vector<double> x;
   for (const auto& p : spec.free_parameters) x.push_back(p.value);
