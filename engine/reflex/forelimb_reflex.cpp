@@ -111,8 +111,8 @@ std::array<double, 6> forelimb_swing_stimulation(const ForelimbInputs& in,
   const bool reaching = in_swing_reach(in.swing_progress, p);
   for (int m = 0; m < 6; ++m) {
     const bool reaches = reaching && m != fore::WF && m != fore::WE;
-    s[m] += reaches ? swing_reach_feedback(in.fibre_length[m], in.optimal_length[m],
-                                           in.fibre_velocity[m], reach[m], p)
+    s[m] += reaches ? swing_set_point_feedback(in.fibre_length[m], in.optimal_length[m],
+                                               in.fibre_velocity[m], reach[m], p)
                     : swing_posture_feedback(in.fibre_length[m], in.optimal_length[m],
                                              in.fibre_velocity[m], in.Y, own_Y[m], lambda[m], p);
   }

@@ -84,8 +84,8 @@ std::array<double, 4> hindlimb_swing_stimulation(const HindlimbInputs& in,
                                     p.lambda_reach_VA};
   const bool reaching = in_swing_reach(in.swing_progress, p);
   for (int m = 0; m < 4; ++m) {
-    s[m] += reaching ? swing_reach_feedback(in.fibre_length[m], in.optimal_length[m],
-                                            in.fibre_velocity[m], reach[m], p)
+    s[m] += reaching ? swing_set_point_feedback(in.fibre_length[m], in.optimal_length[m],
+                                                in.fibre_velocity[m], reach[m], p)
                      : swing_posture_feedback(in.fibre_length[m], in.optimal_length[m],
                                               in.fibre_velocity[m], in.Y, own_Y[m], lambda[m], p);
   }

@@ -63,23 +63,22 @@ double stance_posture_feedback(double fibre_length, double optimal_length, doubl
          gain_velocity * fibre_velocity / optimal_length;
 }
 
+double swing_set_point_feedback(double fibre_length, double optimal_length, double fibre_velocity,
+                                double lambda, const ControllerParams& p) {
+  return p.G_swing_L * (fibre_length / optimal_length - 1.0 - lambda) +
+         p.G_swing_V * fibre_velocity / optimal_length;
+}
+
 double swing_posture_feedback(double fibre_length, double optimal_length, double fibre_velocity,
                               const std::array<double, 2>& Y, double Y_m, double lambda,
                               const ControllerParams& p) {
   if (p.G_swing_L == 0.0 && p.G_swing_V == 0.0) return 0.0;
-  const double velocity_term = p.G_swing_V * fibre_velocity / optimal_length;
   if (p.options.swing_posture == SwingPosture::gated) {
     const double gate = 1.0 - std::max(Y[0], Y[1]);
-    return gate * (p.G_swing_L * (fibre_length / optimal_length - 1.0) + velocity_term);
+    return gate * swing_set_point_feedback(fibre_length, optimal_length, fibre_velocity, 0.0, p);
   }
   const double shift = p.options.swing_posture == SwingPosture::held ? lambda : lambda * Y_m;
-  return p.G_swing_L * (fibre_length / optimal_length - 1.0 - shift) + velocity_term;
-}
-
-double swing_reach_feedback(double fibre_length, double optimal_length, double fibre_velocity,
-                            double lambda_reach, const ControllerParams& p) {
-  return p.G_swing_L * (fibre_length / optimal_length - 1.0 - lambda_reach) +
-         p.G_swing_V * fibre_velocity / optimal_length;
+  return swing_set_point_feedback(fibre_length, optimal_length, fibre_velocity, shift, p);
 }
 
 }  // namespace felis::reflex

@@ -58,10 +58,11 @@ double swing_posture_feedback(double fibre_length, double optimal_length, double
                               const std::array<double, 2>& Y, double Y_m, double lambda,
                               const ControllerParams& params);
 
-// The swing reach's postural reflex of one muscle (swing_reach_onset): G_swing_L (l_CE / l_opt - 1
-// - lambda_reach) + G_swing_V v_CE / l_opt, whatever options.swing_posture.
-double swing_reach_feedback(double fibre_length, double optimal_length, double fibre_velocity,
-                            double lambda_reach, const ControllerParams& params);
+// The swing laws' set-point reflex of one muscle: G_swing_L (l_CE / l_opt - 1 - lambda) +
+// G_swing_V v_CE / l_opt. swing_posture_feedback uses it with its shifted or held set point, the
+// swing reach (swing_reach_onset) with lambda_reach_m whatever options.swing_posture.
+double swing_set_point_feedback(double fibre_length, double optimal_length, double fibre_velocity,
+                                double lambda, const ControllerParams& params);
 // True once a leg is further than swing_reach_onset through its RG flexor phase.
 inline bool in_swing_reach(double swing_progress, const ControllerParams& params) {
   return swing_progress > params.swing_reach_onset;

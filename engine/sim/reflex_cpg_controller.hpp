@@ -47,7 +47,7 @@ class ReflexCpgController final : public MuscleDrivenController {
   std::unique_ptr<reflex::ReflexController> reflex_;  // built at the first step (needs dt)
   reflex::LegStanceDetectors stance_;
   reflex::LegSwingGates swing_gates_;
-  reflex::RgPhaseClock phase_clock_;  // the stance sweep's clock
+  reflex::RgPhaseClock phase_clock_;  // the stance sweep's and the swing reach's clock
   reflex::ReflexInputs inputs_;
   bool have_attitude_ = false;  // inputs_ holds a previous roll/pitch sample
 };
