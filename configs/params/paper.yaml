@@ -154,6 +154,8 @@ parameters:
   swing_onset_early_rg: {value: -0.2}  # rising RG output above which an unloaded leg may swing early, with options.swing_onset_early (ours, issue 17)
   swing_onset_unload_timeout: {value: 0.0}  # s; with options.swing_onset_gate: unload, a requested swing starts after this wait even on a loaded foot (0 = it waits until the burst ends)
   swing_min_airborne: {value: 0.0}  # s; with options.swing_end: burst, a foot that lifted off late in the burst keeps its swing law until it lands or has been this long in the air (0 = off)
+  swing_landing_timeout_H: {value: 0.1}  # s; with options.swing_landing, a landing hind foot that has not touched down this long after its burst ended gets the stance law (0 = it does not land)
+  swing_landing_timeout_F: {value: 0.1}  # s; the same for a landing forefoot
 
   # --- Sensing (not in the paper) ---
   stance_F_on: {value: 0.05}    # stance when the foot force exceeds 5 % of body weight
@@ -189,6 +191,7 @@ options:
   stretch_reference: optimal             # eqs 8, 9, 16, 17: stance stretch from l_opt, or from the standing fibre length (optimal | standing)
   swing_onset_gate: none                 # swing_onset: cpg: the RG crossing alone, or also the foot unloaded below swing_onset_unload (none | unload)
   swing_onset_early: none                # swing_onset: cpg: an unloaded leg may also swing in its late extensor phase (none | forelimbs | all)
+  swing_landing: none                    # swing_onset: cpg: legs whose swing law, its burst over with the foot in the air, goes on as a landing until touch-down (none | hindlimbs | forelimbs | all)
   pf_onset: rg                           # PF bursts from the RG flexor burst, or from the leg's swing law onset (rg | swing_law)
   forelimb_force_A: contralateral        # forelimb F^A (eqs 16-18, 20): the other forelimb's load, or the leg's own (contralateral | own)
   stance_sweep_early_stance: hold_end    # stance sweep of a stance law begun in the RG flexor tail: set points held retracted, or the sweep restarted (hold_end | restart)

@@ -102,13 +102,14 @@ std::array<double, 6> forelimb_swing_stimulation(const ForelimbInputs& in,
   // Eq 27: S_WF = S_0,WF + G_WF^Y (1 - Y_WF)
   s[fore::WF] = p.S0_WF + p.G_WF_Y * (1.0 - Y_wrist);
   // Postural reflex of the swing leg (ours, 0 = printed; options.swing_posture), or, for the
-  // shoulder and elbow, its reach set points late in the flexor phase (swing_reach_onset).
+  // shoulder and elbow, its reach set points late in the flexor phase (swing_reach_onset) and
+  // while it lands (swing_landing).
   const std::array<double, 6> own_Y{Y_shoulder, Y_shoulder, Y_elbow, Y_elbow, Y_wrist, Y_wrist};
   const std::array<double, 6> lambda{p.lambda_SF, p.lambda_SE, p.lambda_EF,
                                      p.lambda_EE, p.lambda_WF, p.lambda_WE};
   const std::array<double, 4> reach{p.lambda_reach_SF, p.lambda_reach_SE, p.lambda_reach_EF,
                                     p.lambda_reach_EE};
-  const bool reaching = in_swing_reach(in.swing_progress, p);
+  const bool reaching = in.landing || in_swing_reach(in.swing_progress, p);
   for (int m = 0; m < 6; ++m) {
     const bool reaches = reaching && m != fore::WF && m != fore::WE;
     s[m] += reaches ? swing_set_point_feedback(in.fibre_length[m], in.optimal_length[m],

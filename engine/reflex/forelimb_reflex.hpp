@@ -25,6 +25,7 @@ struct ForelimbInputs {
   double rg_extensor = 0.0;      // [-] max(0, -rg_output): the RG in its extensor phase (G_RG_EE)
   double stance_progress = 0.5;  // [0, 1] through the RG extensor phase (stance sweep)
   double swing_progress = 0.0;   // [0, 1] through the RG flexor phase (swing reach)
+  bool landing = false;          // the swing law outlasts its burst (swing_landing): reach
   double side_drop = 0.0;        // [rad] torso roll that lowers this leg's side (vestibular reflex)
   double girdle_drop = 0.0;      // [rad] torso pitch that lowers this leg's girdle
   double side_drop_rate = 0.0;   // [rad/s] d/dt side_drop

@@ -77,12 +77,12 @@ std::array<double, 4> hindlimb_swing_stimulation(const HindlimbInputs& in,
   // Eq 15: S_BFP = S_0,BFP + G_BFP^y Y_BFP - C_BFP + G_BFP^F F_leg   (G_BFP^F here = G_BFP_FS)
   s[hind::BFP] = p.S0_BFP + p.G_BFP_Y * Y_BFP - p.C_BFP + p.G_BFP_FS * in.F_leg;
   // Postural reflex of the swing leg (ours, 0 = printed; options.swing_posture), or its reach set
-  // points late in the flexor phase (swing_reach_onset).
+  // points late in the flexor phase (swing_reach_onset) and while it lands (swing_landing).
   const std::array<double, 4> own_Y{Y_IP, Y_IP, Y_BFP, Y_IP};
   const std::array<double, 4> lambda{p.lambda_IP, p.lambda_BFA, p.lambda_BFP, p.lambda_VA};
   const std::array<double, 4> reach{p.lambda_reach_IP, p.lambda_reach_BFA, p.lambda_reach_BFP,
                                     p.lambda_reach_VA};
-  const bool reaching = in_swing_reach(in.swing_progress, p);
+  const bool reaching = in.landing || in_swing_reach(in.swing_progress, p);
   for (int m = 0; m < 4; ++m) {
     s[m] += reaching ? swing_set_point_feedback(in.fibre_length[m], in.optimal_length[m],
                                                 in.fibre_velocity[m], reach[m], p)

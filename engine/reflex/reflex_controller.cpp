@@ -44,6 +44,7 @@ void fill_limb_inputs(LimbInputs& in, int leg, const std::array<double, kNumLegs
   in.rg_extensor = std::max(0.0, -inputs.rg_output[leg]);
   in.stance_progress = inputs.stance_progress[leg];
   in.swing_progress = inputs.swing_progress[leg];
+  in.landing = inputs.landing[leg];
   // Left legs (LF, LH) drop with negative roll, right legs with positive roll; the forelimbs with
   // positive pitch (nose down), the hindlimbs with negative.
   const double side_sign = (leg == kLF || leg == kLH) ? -1.0 : 1.0;

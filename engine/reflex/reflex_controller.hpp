@@ -34,6 +34,9 @@ struct ReflexInputs {
   // [0, 1] each leg's progress through its RG flexor phase (RgPhaseClock; read only with
   // swing_reach_onset < 1).
   std::array<double, kNumLegs> swing_progress{};
+  // Each leg is landing (SwingGate::landing; options.swing_landing): its swing law holds the reach
+  // set points.
+  std::array<bool, kNumLegs> landing{};
   // Support feedback (G_VA_Fplus, G_EE_Fplus, G_stance_L/V); unread while those gains are 0.
   std::array<double, kNumMuscles> muscle_force{};    // [N] MTU force, flat muscle order
   std::array<double, kNumMuscles> max_force{};       // [N] F_max, flat muscle order (> 0)

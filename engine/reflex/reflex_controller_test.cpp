@@ -93,6 +93,24 @@ TEST(ReflexController, StanceFlagSelectsTheLaw) {
   EXPECT_NEAR(s[flat_muscle_index(kLH, hind::VA)], 0.21, kTol);
 }
 
+// A leg's landing flag (swing_landing) gives that leg's swing law its reach set points, and no
+// other leg's.
+TEST(ReflexController, LandingFlagGivesThatLegsSwingLawItsReachSetPoints) {
+  ControllerParams p = simple_params();
+  p.options.swing_posture = SwingPosture::held;
+  p.G_swing_L = 10.0;
+  p.lambda_VA = 0.0;
+  p.lambda_reach_VA = -0.01;  // VA pulled 1 % shorter: + 10 * 0.01
+  ReflexController reflex(p, kWeight, 0.001);
+  ReflexInputs in = rest_inputs();  // every fibre at l_opt
+  in.stance[kLH] = in.stance[kRH] = false;
+  in.landing[kRH] = true;
+  const auto s = reflex.step(in);
+  // Eq 14 with Y = 0: 0.05 + 0.161 = 0.211, plus the set-point reflex 10 (0 - lambda).
+  EXPECT_NEAR(s[flat_muscle_index(kLH, hind::VA)], 0.211, kTol);
+  EXPECT_NEAR(s[flat_muscle_index(kRH, hind::VA)], 0.211 + 0.1, kTol);
+}
+
 TEST(ReflexController, ForceDelayInSamples) {
   ControllerParams p = simple_params();
   p.force_delay = 0.002;  // 2 samples at 1 ms

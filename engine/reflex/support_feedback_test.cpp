@@ -336,6 +336,25 @@ TEST(SupportFeedback, SwingReachReplacesTheHeldSetPointsAfterItsOnset) {
   EXPECT_NEAR(s[hind::BFA], kMinStimulation, kTol);  // lambda_reach_BFA = 0: 0.1 - 0.5 -> floor
 }
 
+// A landing leg (swing_landing) holds the reach set points whatever its flexor-phase progress: the
+// RG is in its extensor phase (progress 0) and the reach itself is off (onset 1).
+TEST(SupportFeedback, ALandingLegHoldsTheReachSetPoints) {
+  ControllerParams p = swing_posture_params(SwingPosture::held);
+  p.lambda_reach_IP = 0.05;
+  p.lambda_reach_BFP = -0.02;
+  p.lambda_reach_VA = 0.02;
+  HindlimbInputs in = hind_inputs();  // IP: l/l_opt - 1 = +0.05; BFP: 0; VA: +0.02
+  in.Y = {0.0, 0.0};
+  in.swing_progress = 0.0;
+  in.landing = true;
+  const auto s = hindlimb_swing_stimulation(in, p);
+  EXPECT_NEAR(s[hind::IP], 0.1 + 10 * (0.05 - 0.05), kTol);
+  EXPECT_NEAR(s[hind::BFP], 0.1 + 10 * (0.0 + 0.02), kTol);
+  EXPECT_NEAR(s[hind::VA], 0.1 + 10 * (0.02 - 0.02), kTol);
+  in.landing = false;  // the held set points again (HeldSwingPostureKeepsTheWholeShift)
+  EXPECT_NEAR(hindlimb_swing_stimulation(in, p)[hind::IP], 1.0, kTol);
+}
+
 // In the forelimb the reach moves the shoulder and elbow muscles only; the wrists keep their
 // held set points.
 TEST(SupportFeedback, ForelimbSwingReachLeavesTheWrists) {

@@ -4,7 +4,7 @@
 
 namespace felis::reflex {
 
-SwingGate::SwingGate(const ControllerParams& params, bool early)
+SwingGate::SwingGate(const ControllerParams& params, bool early, bool landing, bool forelimb)
     : onset_(params.options.swing_onset),
       end_(params.options.swing_end),
       onset_gate_(params.options.swing_onset_gate),
@@ -14,7 +14,9 @@ SwingGate::SwingGate(const ControllerParams& params, bool early)
       unload_timeout_(params.swing_onset_unload_timeout),
       min_airborne_(params.swing_min_airborne),
       early_(early),
-      early_rg_(params.swing_onset_early_rg) {}
+      early_rg_(params.swing_onset_early_rg),
+      landing_timeout_(forelimb ? params.swing_landing_timeout_F : params.swing_landing_timeout_H),
+      lands_(landing && landing_timeout_ > 0.0) {}
 
 bool SwingGate::update(bool loaded, double rg_output, double t, double load) {
   if (onset_ == SwingOnset::load) {
@@ -63,7 +65,20 @@ bool SwingGate::update(bool loaded, double rg_output, double t, double load) {
   // once, so a late lift-off still makes a step (the trot's hind feet lifted 10 ms before it).
   const bool short_flight = airborne_ && t - airborne_since_ < min_airborne_;
   const bool burst_over = (end_ == SwingEnd::burst && !short_flight) || loaded;
-  if (in_swing_ && burst_seen_ && burst_over && !above) in_swing_ = false;
+  if (in_swing_ && burst_seen_ && !above) {
+    if (lands_ && !loaded) {
+      // The burst is over with the foot in the air: land rather than drop the swing law, so the
+      // stance law's extensors do not push a leg that is still in the air (the trot's hind legs).
+      if (!landing_) {
+        landing_ = true;
+        landing_since_ = t;
+      }
+      if (t - landing_since_ >= landing_timeout_) in_swing_ = false;
+    } else if (burst_over) {
+      in_swing_ = false;
+    }
+  }
+  if (!in_swing_ || above) landing_ = false;  // (a next burst while still landing: a swing again)
   last_rg_ = rg_output;
   above_ = above;
   started_ = true;
@@ -81,19 +96,38 @@ void SwingGate::reset() {
   started_ = false;
   airborne_ = false;
   airborne_since_ = 0.0;
+  landing_ = false;
+  landing_since_ = 0.0;
 }
 
+namespace {
+
+bool fore_lands(SwingLanding landing) {
+  return landing == SwingLanding::forelimbs || landing == SwingLanding::all;
+}
+bool hind_lands(SwingLanding landing) {
+  return landing == SwingLanding::hindlimbs || landing == SwingLanding::all;
+}
+
+}  // namespace
+
 LegSwingGates::LegSwingGates(const ControllerParams& params)
-    : gates_{SwingGate(params, params.options.swing_onset_early != SwingOnsetEarly::none),
-             SwingGate(params, params.options.swing_onset_early != SwingOnsetEarly::none),
-             SwingGate(params, params.options.swing_onset_early == SwingOnsetEarly::all),
-             SwingGate(params, params.options.swing_onset_early == SwingOnsetEarly::all)} {}
+    : gates_{SwingGate(params, params.options.swing_onset_early != SwingOnsetEarly::none,
+                       fore_lands(params.options.swing_landing), true),
+             SwingGate(params, params.options.swing_onset_early != SwingOnsetEarly::none,
+                       fore_lands(params.options.swing_landing), true),
+             SwingGate(params, params.options.swing_onset_early == SwingOnsetEarly::all,
+                       hind_lands(params.options.swing_landing)),
+             SwingGate(params, params.options.swing_onset_early == SwingOnsetEarly::all,
+                       hind_lands(params.options.swing_landing))} {}
 
 const std::array<bool, 4>& LegSwingGates::update(const std::array<bool, 4>& loaded,
                                                  const std::array<double, 4>& rg_output, double t,
                                                  const std::array<double, 4>& load) {
-  for (int leg = 0; leg < 4; ++leg)
+  for (int leg = 0; leg < 4; ++leg) {
     stance_law_[leg] = gates_[leg].update(loaded[leg], rg_output[leg], t, load[leg]);
+    landing_[leg] = gates_[leg].landing();
+  }
   return stance_law_;
 }
 
@@ -110,6 +144,7 @@ std::array<double, 4> pattern_formation_drive(const std::array<double, 4>& rg_ou
 void LegSwingGates::reset() {
   for (auto& gate : gates_) gate.reset();
   stance_law_ = {true, true, true, true};
+  landing_ = {};
 }
 
 }  // namespace felis::reflex

@@ -18,6 +18,12 @@
 //         and the foot load is below swing_onset_unload, provided the foot has been loaded since
 //         its last swing (so not during the drop at the start); such a swing ends, as above, only
 //         once the burst has come (output above swing_onset_rg) and gone.
+//         With swing_landing naming the leg, a swing law whose burst is over while the foot is in
+//         the air does not end with the burst (whatever swing_end): the leg lands. The landing
+//         lasts until the foot is loaded, or until swing_landing_timeout_H (hind leg) or _F
+//         (forelimb) after the burst's end; a timeout of 0 means the leg does not land, so a search
+//         can take the landing away continuously (a caller without a clock gets no timeout).
+//         landing() tells the reflex laws, which hold the reach set points while it lasts.
 // Deterministic, no timing of its own: one update per control sample.
 #pragma once
 
@@ -33,14 +39,18 @@ constexpr double kNoTime = std::numeric_limits<double>::infinity();
 
 class SwingGate {
  public:
-  // early: this leg may start an early swing (options.swing_onset_early names it).
-  explicit SwingGate(const ControllerParams& params, bool early = false);
+  // early: this leg may start an early swing (options.swing_onset_early names it); landing: it
+  // lands (options.swing_landing names it); forelimb: its landing timeout is the forelimbs'.
+  explicit SwingGate(const ControllerParams& params, bool early = false, bool landing = false,
+                     bool forelimb = false);
 
   // One sample at time t [s]: the leg's foot load flag (stance detector), RG output (y_f - y_e)
   // and foot load [body weight] (read only with swing_onset_gate = unload). Returns true when the
   // leg runs its stance law. Before swing_onset_delay no crossing starts a swing.
   bool update(bool loaded, double rg_output, double t = kNoTime, double load = 0.0);
   bool stance_law() const { return !in_swing_; }
+  // In its swing law after the burst, the foot still in the air (as of the last update).
+  bool landing() const { return landing_; }
   // Back to the start: stance law, no RG crossing seen yet.
   void reset();
 
@@ -55,6 +65,10 @@ class SwingGate {
   double min_airborne_;    // s, 0 = a burst's end always ends the swing (swing_end = burst)
   bool early_;
   double early_rg_;
+  double landing_timeout_;      // s, the longest landing
+  bool lands_;                  // this leg lands (options.swing_landing, landing_timeout_ > 0)
+  bool landing_ = false;        // the leg is landing (its swing law outlasts its burst)
+  double landing_since_ = 0.0;  // s, the burst's end that began the landing
   bool in_swing_ = false;
   bool burst_seen_ = false;      // the current swing has seen the RG output above the threshold
   double last_rg_ = 0.0;         // RG output at the previous sample (rising or not)
@@ -82,11 +96,14 @@ class LegSwingGates {
                                     const std::array<double, 4>& rg_output, double t = kNoTime,
                                     const std::array<double, 4>& load = {});
   const std::array<bool, 4>& stance_law() const { return stance_law_; }
+  // Which legs are landing (SwingGate::landing), as of the last update.
+  const std::array<bool, 4>& landing() const { return landing_; }
   void reset();
 
  private:
   std::array<SwingGate, 4> gates_;
   std::array<bool, 4> stance_law_{true, true, true, true};
+  std::array<bool, 4> landing_{};
 };
 
 }  // namespace felis::reflex

@@ -247,3 +247,101 @@ TEST(PatternFormationDrive, SwingLawOnsetSilencesTheLegsStillInTheirStanceLaw) {
 
 }  // namespace
 }  // namespace felis::reflex
+
+namespace felis::reflex {
+namespace {
+
+ControllerParams landing_params(SwingLanding landing, double timeout) {
+  ControllerParams p = cpg_params(0.3);
+  p.options.swing_end = SwingEnd::burst;
+  p.options.swing_landing = landing;
+  p.swing_landing_timeout_H = timeout;
+  p.swing_landing_timeout_F = timeout;
+  return p;
+}
+
+// swing_landing: a swing law whose burst ends with the foot in the air lands (goes on, flagged
+// landing) until touch-down, although swing_end is burst.
+TEST(SwingGate, ALandingLegKeepsItsSwingLawFromTheBurstsEndToTouchDown) {
+  SwingGate gate{landing_params(SwingLanding::all, 1.0), false, true};
+  EXPECT_TRUE(gate.update(true, 0.0, 1.00));
+  EXPECT_FALSE(gate.update(true, 0.4, 1.01));  // burst begins
+  EXPECT_FALSE(gate.landing());
+  EXPECT_FALSE(gate.update(false, 0.5, 1.05));  // lifted, burst on: swing, not landing
+  EXPECT_FALSE(gate.landing());
+  EXPECT_FALSE(gate.update(false, 0.2, 1.10));  // burst over in the air: landing
+  EXPECT_TRUE(gate.landing());
+  EXPECT_FALSE(gate.update(false, -0.4, 1.60));  // 0.5 s, inside the 1 s timeout: still landing
+  EXPECT_TRUE(gate.landing());
+  EXPECT_TRUE(gate.update(true, -0.5, 1.61));  // touch-down: stance law
+  EXPECT_FALSE(gate.landing());
+  // A burst that ends on a loaded foot does not land: the stance law at once.
+  EXPECT_FALSE(gate.update(true, 0.4, 2.00));
+  EXPECT_TRUE(gate.update(true, 0.2, 2.10));
+  EXPECT_FALSE(gate.landing());
+}
+
+TEST(SwingGate, ALandingEndsInTheStanceLawAfterItsTimeout) {
+  SwingGate gate{landing_params(SwingLanding::all, 0.08), false, true};
+  EXPECT_TRUE(gate.update(true, 0.0, 1.00));
+  EXPECT_FALSE(gate.update(false, 0.4, 1.01));
+  EXPECT_FALSE(gate.update(false, 0.2, 1.20));  // burst over at 1.20 s: landing
+  EXPECT_FALSE(gate.update(false, 0.0, 1.27));  // 70 ms
+  EXPECT_TRUE(gate.landing());
+  EXPECT_TRUE(gate.update(false, -0.1, 1.28));  // 80 ms: the stance law, foot in the air
+  EXPECT_FALSE(gate.landing());
+}
+
+// A timeout of 0: no landing, the burst's end ends the swing in the air (swing_end: burst).
+TEST(SwingGate, AZeroLandingTimeoutIsNoLanding) {
+  SwingGate gate{landing_params(SwingLanding::all, 0.0), false, true};
+  EXPECT_TRUE(gate.update(true, 0.0, 1.00));
+  EXPECT_FALSE(gate.update(false, 0.4, 1.01));
+  EXPECT_TRUE(gate.update(false, 0.2, 1.20));
+  EXPECT_FALSE(gate.landing());
+}
+
+TEST(SwingGate, ANextBurstWhileLandingIsASwingAgain) {
+  SwingGate gate{landing_params(SwingLanding::all, 1.0), false, true};
+  EXPECT_TRUE(gate.update(true, 0.0, 1.00));
+  EXPECT_FALSE(gate.update(false, 0.4, 1.01));
+  EXPECT_FALSE(gate.update(false, 0.2, 1.20));
+  EXPECT_TRUE(gate.landing());
+  EXPECT_FALSE(gate.update(false, 0.4, 1.90));  // the RG's next burst, foot never down
+  EXPECT_FALSE(gate.landing());
+}
+
+TEST(LegSwingGates, LandingOnlyForTheLegsTheOptionNames) {
+  LegSwingGates gates(landing_params(SwingLanding::hindlimbs, 1.0));
+  const std::array<bool, 4> air{false, false, false, false};
+  gates.update({true, true, true, true}, {0.0, 0.0, 0.0, 0.0}, 1.00);
+  gates.update(air, {0.4, 0.4, 0.4, 0.4}, 1.01);
+  const auto& law = gates.update(air, {0.2, 0.2, 0.2, 0.2}, 1.10);  // every burst over, in the air
+  EXPECT_TRUE(law[0]);   // LF: swing_end: burst, the stance law
+  EXPECT_TRUE(law[1]);   // RF
+  EXPECT_FALSE(law[2]);  // LH lands
+  EXPECT_FALSE(law[3]);  // RH lands
+  EXPECT_EQ(gates.landing(), (std::array<bool, 4>{false, false, true, true}));
+  gates.reset();
+  EXPECT_EQ(gates.landing(), (std::array<bool, 4>{}));
+}
+
+// Each pair of legs has its own landing timeout: here the forefeet land for at most 50 ms, the
+// hind feet for 150 ms.
+TEST(LegSwingGates, ForeAndHindLegsHaveTheirOwnLandingTimeout) {
+  ControllerParams p = landing_params(SwingLanding::all, 0.15);
+  p.swing_landing_timeout_F = 0.05;
+  LegSwingGates gates(p);
+  const std::array<bool, 4> air{false, false, false, false};
+  gates.update({true, true, true, true}, {0.0, 0.0, 0.0, 0.0}, 1.00);
+  gates.update(air, {0.4, 0.4, 0.4, 0.4}, 1.01);
+  gates.update(air, {0.2, 0.2, 0.2, 0.2}, 1.10);  // every leg lands from 1.10 s
+  EXPECT_EQ(gates.update(air, {0.0, 0.0, 0.0, 0.0}, 1.14), (std::array<bool, 4>{}));
+  EXPECT_EQ(gates.update(air, {0.0, 0.0, 0.0, 0.0}, 1.16),
+            (std::array<bool, 4>{true, true, false, false}));  // forefeet: the stance law
+  EXPECT_EQ(gates.update(air, {0.0, 0.0, 0.0, 0.0}, 1.26),
+            (std::array<bool, 4>{true, true, true, true}));
+}
+
+}  // namespace
+}  // namespace felis::reflex

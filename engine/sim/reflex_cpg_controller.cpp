@@ -57,6 +57,7 @@ void ReflexCpgController::compute_stimulations(const body::Sensors& sensors, dou
                                                     spec_.reflex.options.pf_onset));
   inputs_.stance_progress = phase_clock_.update(sensors.time, rhythm_.outputs(), inputs_.stance);
   inputs_.swing_progress = phase_clock_.swing_progress();
+  inputs_.landing = swing_gates_.landing();
   inputs_.ground_force = sensors.foot_force;
   // Rates by difference of successive samples (0 at the first one).
   inputs_.torso_roll_rate = have_attitude_ ? (sensors.torso_roll - inputs_.torso_roll) / dt : 0.0;
