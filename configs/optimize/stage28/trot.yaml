@@ -1,0 +1,2 @@
+# Stage 28: stage 27's trot (its CPG input and configs/models/cat_walking_ef2.yaml).
+base: ../../../results/optimization/walk_stage27/best_scenarios/trot.yaml
