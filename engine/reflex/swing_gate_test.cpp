@@ -281,10 +281,17 @@ TEST(SwingGate, ALandingLegKeepsItsSwingLawFromTheBurstsEndToTouchDown) {
   EXPECT_FALSE(gate.landing());
 }
 
+// A landing gate (every leg lands, the given timeout) whose foot was loaded at 1.00 s and is in
+// the air from its burst's start at 1.01 s.
+SwingGate gate_lifted_in_burst(double timeout) {
+  SwingGate gate{landing_params(SwingLanding::all, timeout), false, true};
+  gate.update(true, 0.0, 1.00);
+  gate.update(false, 0.4, 1.01);
+  return gate;
+}
+
 TEST(SwingGate, ALandingEndsInTheStanceLawAfterItsTimeout) {
-  SwingGate gate{landing_params(SwingLanding::all, 0.08), false, true};
-  EXPECT_TRUE(gate.update(true, 0.0, 1.00));
-  EXPECT_FALSE(gate.update(false, 0.4, 1.01));
+  SwingGate gate = gate_lifted_in_burst(0.08);
   EXPECT_FALSE(gate.update(false, 0.2, 1.20));  // burst over at 1.20 s: landing
   EXPECT_FALSE(gate.update(false, 0.0, 1.27));  // 70 ms
   EXPECT_TRUE(gate.landing());
@@ -294,17 +301,13 @@ TEST(SwingGate, ALandingEndsInTheStanceLawAfterItsTimeout) {
 
 // A timeout of 0: no landing, the burst's end ends the swing in the air (swing_end: burst).
 TEST(SwingGate, AZeroLandingTimeoutIsNoLanding) {
-  SwingGate gate{landing_params(SwingLanding::all, 0.0), false, true};
-  EXPECT_TRUE(gate.update(true, 0.0, 1.00));
-  EXPECT_FALSE(gate.update(false, 0.4, 1.01));
+  SwingGate gate = gate_lifted_in_burst(0.0);
   EXPECT_TRUE(gate.update(false, 0.2, 1.20));
   EXPECT_FALSE(gate.landing());
 }
 
 TEST(SwingGate, ANextBurstWhileLandingIsASwingAgain) {
-  SwingGate gate{landing_params(SwingLanding::all, 1.0), false, true};
-  EXPECT_TRUE(gate.update(true, 0.0, 1.00));
-  EXPECT_FALSE(gate.update(false, 0.4, 1.01));
+  SwingGate gate = gate_lifted_in_burst(1.0);
   EXPECT_FALSE(gate.update(false, 0.2, 1.20));
   EXPECT_TRUE(gate.landing());
   EXPECT_FALSE(gate.update(false, 0.4, 1.90));  // the RG's next burst, foot never down
