@@ -1,0 +1,2 @@
+# Stage 29: stage 28's trot (its CPG input and configs/models/cat_walking_ef2.yaml).
+base: ../../../results/optimization/walk_stage28/best_scenarios/trot.yaml
