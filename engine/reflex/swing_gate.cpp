@@ -102,33 +102,35 @@ void SwingGate::reset() {
 
 namespace {
 
-bool fore_lands(SwingLanding landing) {
-  return landing == SwingLanding::forelimbs || landing == SwingLanding::all;
-}
-bool hind_lands(SwingLanding landing) {
-  return landing == SwingLanding::hindlimbs || landing == SwingLanding::all;
+// A forelimb's or a hind leg's gate, with the early onset and the landing the options name for it.
+SwingGate leg_gate(const ControllerParams& params, bool forelimb) {
+  const SwingOnsetEarly early = params.options.swing_onset_early;
+  const SwingLanding landing = params.options.swing_landing;
+  const bool starts_early =
+      early == SwingOnsetEarly::all || (forelimb && early == SwingOnsetEarly::forelimbs);
+  const bool lands = landing == SwingLanding::all ||
+                     landing == (forelimb ? SwingLanding::forelimbs : SwingLanding::hindlimbs);
+  return SwingGate(params, starts_early, lands, forelimb);
 }
 
 }  // namespace
 
 LegSwingGates::LegSwingGates(const ControllerParams& params)
-    : gates_{SwingGate(params, params.options.swing_onset_early != SwingOnsetEarly::none,
-                       fore_lands(params.options.swing_landing), true),
-             SwingGate(params, params.options.swing_onset_early != SwingOnsetEarly::none,
-                       fore_lands(params.options.swing_landing), true),
-             SwingGate(params, params.options.swing_onset_early == SwingOnsetEarly::all,
-                       hind_lands(params.options.swing_landing)),
-             SwingGate(params, params.options.swing_onset_early == SwingOnsetEarly::all,
-                       hind_lands(params.options.swing_landing))} {}
+    : gates_{leg_gate(params, true), leg_gate(params, true), leg_gate(params, false),
+             leg_gate(params, false)} {}
 
 const std::array<bool, 4>& LegSwingGates::update(const std::array<bool, 4>& loaded,
                                                  const std::array<double, 4>& rg_output, double t,
                                                  const std::array<double, 4>& load) {
-  for (int leg = 0; leg < 4; ++leg) {
+  for (int leg = 0; leg < 4; ++leg)
     stance_law_[leg] = gates_[leg].update(loaded[leg], rg_output[leg], t, load[leg]);
-    landing_[leg] = gates_[leg].landing();
-  }
   return stance_law_;
+}
+
+std::array<bool, 4> LegSwingGates::landing() const {
+  std::array<bool, 4> landing{};
+  for (int leg = 0; leg < 4; ++leg) landing[leg] = gates_[leg].landing();
+  return landing;
 }
 
 std::array<double, 4> pattern_formation_drive(const std::array<double, 4>& rg_output,
@@ -144,7 +146,6 @@ std::array<double, 4> pattern_formation_drive(const std::array<double, 4>& rg_ou
 void LegSwingGates::reset() {
   for (auto& gate : gates_) gate.reset();
   stance_law_ = {true, true, true, true};
-  landing_ = {};
 }
 
 }  // namespace felis::reflex

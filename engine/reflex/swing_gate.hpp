@@ -97,13 +97,12 @@ class LegSwingGates {
                                     const std::array<double, 4>& load = {});
   const std::array<bool, 4>& stance_law() const { return stance_law_; }
   // Which legs are landing (SwingGate::landing), as of the last update.
-  const std::array<bool, 4>& landing() const { return landing_; }
+  std::array<bool, 4> landing() const;
   void reset();
 
  private:
   std::array<SwingGate, 4> gates_;
   std::array<bool, 4> stance_law_{true, true, true, true};
-  std::array<bool, 4> landing_{};
 };
 
 }  // namespace felis::reflex
