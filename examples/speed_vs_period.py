@@ -29,7 +29,7 @@ def main():
     args = parser.parse_args()
 
     walk = felis.load(ROOT / "configs/walk.yaml", overrides={"output.plots": False})
-    periods = np.linspace(0.8, 1.25, 10)
+    periods = np.linspace(0.6, 1.1, 10)  # around the walk's 0.80 s, up to the slow walk's 1.06 s
     results = felis.run_many(
         [(walk, {"controller.cpg.period": float(p)}) for p in periods], threads=args.threads)
     speed = [r.summary["steady_speed"] for r in results]

@@ -213,7 +213,7 @@ TEST(OptimizeCommand, BestScenariosFindTheModelOfABaseFile) {
   run_with_threads(config, folder / "out", 1);
   const ScenarioSpec walk = load_scenario(folder / "out" / "best_scenarios" / "walk.yaml");
   EXPECT_EQ(fs::canonical(walk.model_file),
-            fs::canonical(kConfigs / "models" / "cat_walking.yaml"));
+            fs::canonical(kConfigs / "models" / "cat_walking_ef2.yaml"));
 }
 
 // Readings made by hand: costs per term follow the band rule, combined over variants.

@@ -1,109 +1,120 @@
-# Made by: felis optimize configs/optimize/walk_stage15.yaml
+# Made by: felis optimize configs/optimize/walk_stage30.yaml
 # (any --threads, with or without --mpi: the same bytes)
-# felis optimize 'walk_stage15': CMA-ES, the best candidate evaluated in the whole run.
-# cost = 676.922206840515, walk.survival = 0, slow.survival = 0, trot.survival = 0, walk.phase_error = 0.04421285580317402, slow.phase_error = 0.03307990496384816, trot.phase_error = 0.09597369963835045, walk.steady_speed = 0.20241409130099372, slow.steady_speed = 0.16261292687929013, trot.steady_speed = 0.24181452768102865, speed_order[walk>slow] = 0.0008520672981189581, speed_order[trot>walk] = 0.011203086445213478, slow.cycle = 1.3149999999992712, walk.cycle = 1.1099999999998778, trot.cycle = 0.4299999999997617, walk.stride_length = 0.22467964134407828, slow.stride_length = 0.213835998846148, walk.duty_factor = 0.8124479021950541, slow.duty_factor = 0.6979716587941095, trot.duty_factor = 0.8046679633231453, walk.foot_clearance = 0.011186494455747691, slow.foot_clearance = 0.012210235344456559, trot.foot_clearance = 0.003036140390787249, walk.forward_fraction = 1, slow.forward_fraction = 0.9861111111111112, trot.forward_fraction = 1, walk.short_liftoffs = 41, slow.short_liftoffs = 24, trot.short_liftoffs = 40
-# Generation 12, seed 15, population 16.
-# Wall time and machine: run.yaml in the run's output folder (results/optimization/walk_stage15/ by default).
+# felis optimize 'walk_stage30': CMA-ES, the best candidate evaluated in the whole run.
+# cost = 1642.8644171567232, walk.survival = 0, slow.survival = 0, trot.survival = 0, walk.phase_error = 0.06540085067302992, slow.phase_error = 0.05494109153809762, trot.phase_error = 0.11409570251369816, walk.steady_speed = 0.3870197152788337, slow.steady_speed = 0.3117440236032108, trot.steady_speed = 0.4830653150928817, speed_order[walk>slow] = 0.0026603142251797607, speed_order[trot>walk] = 0.0007093290056604529, slow.cycle = 1.0599999999994125, walk.cycle = 0.8000000000002672, trot.cycle = 0.500000000000167, walk.stride_length = 0.3096157722231704, slow.stride_length = 0.3304486650192203, walk.duty_factor = 0.6418449569324812, slow.duty_factor = 0.6521255904417894, trot.duty_factor = 0.6340650180605724, walk.foot_clearance = 0.013044120432818291, slow.foot_clearance = 0.012273906619919409, trot.foot_clearance = 0.008667450950832151, walk.forward_fraction = 1, slow.forward_fraction = 1, trot.forward_fraction = 1, walk.short_liftoffs = 98, slow.short_liftoffs = 79, trot.short_liftoffs = 64
+# Generation 12, seed 30, population 16.
+# Wall time and machine: run.yaml in the run's output folder (results/optimization/walk_stage30/ by default).
 parameters:
-  phi_1_H: {value: 14.3082908602235, range: [-20, 30], paper: 0.034}
-  phi_2_H: {value: 19.318824109984288, range: [-20, 30], paper: 0.23}
-  phi_1_F: {value: -14.609750158711373, range: [-20, 30], paper: 3.934}
-  phi_2_F: {value: 1.1667286721234875, range: [-20, 30], paper: 0.0143}
-  psi_1_H: {value: 57.05251055102951, range: [1, 60], paper: 13.234}
-  psi_2_H: {value: 38.41070599103188, range: [1, 60], paper: 29.756}
-  psi_1_F: {value: 25.491665919467707, range: [0.5, 60], paper: 1.32}
-  psi_2_F: {value: 50.283971741080094, range: [1, 60], paper: 32.12}
-  G_BFA_F: {value: 1.6065481896902125, range: [0, 4], paper: 3.455}
-  G_IP_F: {value: 1.8068331166532354, range: [0, 4]}
-  G_BFA_L: {value: 896.4742436498977, range: [0, 1100], paper: 1080}
-  G_IP_L: {value: 912.4291045781926, range: [0, 1100]}
-  l_off_BFA: {value: 0.000322494989566759, range: [2e-04, 6e-04], paper: 0.000247}
+  phi_1_H: {value: 14.3082908602235, paper: 0.034}
+  phi_2_H: {value: 19.318824109984288, paper: 0.23}
+  phi_1_F: {value: -14.609750158711373, paper: 3.934}
+  phi_2_F: {value: 1.1667286721234875, paper: 0.0143}
+  psi_1_H: {value: 57.05251055102951, paper: 13.234}
+  psi_2_H: {value: 38.41070599103188, paper: 29.756}
+  psi_1_F: {value: 25.491665919467707, paper: 1.32}
+  psi_2_F: {value: 50.283971741080094, paper: 32.12}
+  G_BFA_F: {value: 1.6065481896902125, paper: 3.455}
+  G_IP_F: {value: 1.4194537102583173, range: [0, 4]}
+  G_BFA_L: {value: 896.4742436498977, paper: 1080}
+  G_IP_L: {value: 905.3281740382859, range: [0, 1100]}
+  l_off_BFA: {value: 0.000322494989566759, paper: 0.000247}
   l_off_IP: {value: 0.000247}
-  G_BFP_F: {value: 1.3044689422581623, range: [0, 8.5], paper: 3.51}
-  G_VA_F: {value: 0.7717977660581722, range: [0, 3]}
-  C_BFP_s: {value: 0.1170039481744776, range: [0, 1.35], paper: 0.9846}
-  G_BFA_Y: {value: 0.5018601569615706, range: [0, 1]}
-  G_IP_Y: {value: 0.16319322388548954, range: [0, 1]}
-  G_BFA_LS: {value: 205.79415634202212, range: [0, 400], paper: 238.2}
-  G_IP_LS: {value: 102.6688998033039, range: [0, 400]}
-  G_VA_Y: {value: 0.2666916168710166, range: [0, 1], paper: 0.836}
+  G_BFP_F: {value: 1.3044689422581623, paper: 3.51}
+  G_VA_F: {value: 0.7468506068215448, range: [0, 3]}
+  C_BFP_s: {value: 0.1170039481744776, paper: 0.9846}
+  G_BFA_Y: {value: 0.5018601569615706}
+  G_IP_Y: {value: 0.16319322388548954}
+  G_BFA_LS: {value: 205.79415634202212, paper: 238.2}
+  G_IP_LS: {value: 112.38827231556895, range: [0, 400]}
+  G_VA_Y: {value: 0.2666916168710166, paper: 0.836}
   C_VA: {value: 0, paper: 0.161}
-  G_BFP_Y: {value: 0.8822573864067924, range: [0, 1], paper: 0.242}
-  C_BFP: {value: 0.017536970742921473, range: [0, 0.2], paper: 0.199}
-  G_BFP_FS: {value: 0.13358710321782813, range: [0, 1], paper: 0.379}
-  G_SF_F: {value: 6.0584354052575256, range: [3, 7], paper: 6.952}
-  G_SF_L: {value: 95.91942842430686, range: [50, 150], paper: 50.2}
-  G_SE_L: {value: 52.93405354348589, range: [50, 150]}
-  l_off_SF: {value: 0.00029356249771320207, range: [-1e-04, 3e-04], paper: 7.3e-05}
-  G_SF_FA: {value: 2.651836004477652, range: [0, 5], paper: 2.02}
-  G_SE_F: {value: 119.30733725463755, range: [100, 300], paper: 255.199}
-  G_EE_F: {value: 0.7303887424721073, range: [0, 7]}
-  C_EE: {value: 0.9112526328198296, range: [0, 1], paper: 0.73}
-  G_WF_F: {value: 0.9169055548186789, range: [0, 1]}
-  C_WF: {value: 0.31615921460195373, range: [0.2, 0.4], paper: 0.2058}
-  G_SF_Y: {value: 0.1334998409176128, range: [0, 1], paper: 0.009}
-  G_SE_Y: {value: 0.07157743834104914, range: [0, 1]}
-  G_EF_Y: {value: 0.3562665510283706, range: [0, 1], paper: 0.017}
-  G_EE_Y: {value: 0.24534834922364304, range: [0, 1]}
-  G_EF_L: {value: 151.40519068227607, range: [0, 800], paper: 543.8}
-  G_EE_L: {value: 435.4730561556818, range: [0, 800]}
+  G_BFP_Y: {value: 0.8822573864067924, paper: 0.242}
+  C_BFP: {value: 0.017536970742921473, paper: 0.199}
+  G_BFP_FS: {value: 0.13358710321782813, paper: 0.379}
+  G_SF_F: {value: 6.0584354052575256, paper: 6.952}
+  G_SF_L: {value: 95.91942842430686, paper: 50.2}
+  G_SE_L: {value: 56.185950633171444, range: [50, 150]}
+  l_off_SF: {value: 0.00029356249771320207, paper: 7.3e-05}
+  G_SF_FA: {value: 2.651836004477652, paper: 2.02}
+  G_SE_F: {value: 119.30733725463755, paper: 255.199}
+  G_EE_F: {value: 1.434064050611698, range: [0, 7]}
+  C_EE: {value: 0.9112526328198296, paper: 0.73}
+  G_WF_F: {value: 0.9169055548186789}
+  C_WF: {value: 0.31615921460195373, paper: 0.2058}
+  G_SF_Y: {value: 0.1334998409176128, paper: 0.009}
+  G_SE_Y: {value: 0.1566189440788321, range: [0, 1]}
+  G_EF_Y: {value: 0.3562665510283706, paper: 0.017}
+  G_EE_Y: {value: 0.39166281322763175, range: [0, 1]}
+  G_EF_L: {value: 151.40519068227607, paper: 543.8}
+  G_EE_L: {value: 408.2106593353789, range: [0, 800]}
   l_off_EF: {value: 0}
-  G_WF_Y: {value: 0.3684404058740928, range: [0, 1], paper: 0.095}
-  G_WE_Y: {value: 0, range: [0, 1]}
-  S0_IP: {value: 0.034130713157972566, range: [0, 0.7]}
-  S0_BFA: {value: 0.3314956855399266, range: [0, 0.7]}
-  S0_BFP: {value: 0.2165820245018542, range: [0, 0.7]}
-  S0_VA: {value: 0.30982207845428644, range: [0, 0.7]}
-  S0_SF: {value: 0.053664339982976046, range: [0, 0.7]}
-  S0_SE: {value: 0.06750127233043964, range: [0, 0.7]}
-  S0_EF: {value: 0.3547373219801422, range: [0, 0.7]}
-  S0_EE: {value: 0.38814176321113153, range: [0, 0.7]}
-  S0_WF: {value: 0.2268416292770766, range: [0, 0.7]}
-  S0_WE: {value: 0.052505148430151166, range: [0, 0.7]}
+  G_WF_Y: {value: 0.3684404058740928, paper: 0.095}
+  G_WE_Y: {value: 0.201835832232573, range: [0, 1]}
+  S0_IP: {value: 0.034130713157972566}
+  S0_BFA: {value: 0.3314956855399266}
+  S0_BFP: {value: 0.2165820245018542}
+  S0_VA: {value: 0.30982207845428644}
+  S0_SF: {value: 0.053664339982976046}
+  S0_SE: {value: 0.06750127233043964}
+  S0_EF: {value: 0.3547373219801422}
+  S0_EE: {value: 0.38814176321113153}
+  S0_WF: {value: 0.2268416292770766}
+  S0_WE: {value: 0.052505148430151166}
   G_VA_Fplus: {value: 0}
-  G_EE_Fplus: {value: 0.24457149334415285, range: [0, 1]}
-  G_stance_L: {value: 31.079988905793694, range: [5, 100]}
-  G_stance_V: {value: 0.3410620229175665, range: [0, 2]}
-  G_stance_Lp: {value: 35.0234620219669, range: [0, 60]}
-  G_stance_Vp: {value: 0.3543480905627774, range: [0, 2]}
-  G_swing_L: {value: 8.536545969392346, range: [5, 80]}
-  G_swing_V: {value: 0.7405082439970537, range: [0, 2]}
-  G_tilt_roll: {value: 21.992471783291744, range: [0, 30]}
-  G_tilt_pitch: {value: 3.181828936226457, range: [0, 30]}
+  G_EE_Fplus: {value: 0.24457149334415285}
+  G_stance_L: {value: 14.504567295612075, range: [5, 100]}
+  G_stance_V: {value: 0.3410620229175665}
+  G_stance_Lp: {value: 12.60652206516882, range: [0, 60]}
+  G_stance_Vp: {value: 0.3543480905627774}
+  G_swing_L: {value: 5.975992934549443, range: [5, 80]}
+  G_swing_V: {value: 0.5687717542317109, range: [0, 2]}
+  G_tilt_roll: {value: 21.496334145564, range: [0, 80]}
+  G_tilt_pitch: {value: 3.181828936226457}
   swing_onset_rg: {value: 0.3}
-  swing_onset_unload: {value: 0.1774075354039572, range: [0.03, 0.3]}
+  swing_onset_unload: {value: 0.1774075354039572}
   stance_F_on: {value: 0.05}
   stance_F_off: {value: 0.02}
   force_delay: {value: 0}
   length_delay: {value: 0}
   velocity_filter_tau: {value: 0.01}
   swing_onset_delay: {value: 0.2}
-  swing_onset_unload_timeout: {value: 0.0767262205150273, range: [0.03, 1]}
-  lambda_IP: {value: -0.07843777921137542, range: [-0.2, 0]}
-  lambda_BFA: {value: 0.08773074758705292, range: [0, 0.2]}
-  lambda_VA: {value: 0.1311639745985127, range: [0, 0.2]}
-  lambda_BFP: {value: -0.12623381415180895, range: [-0.2, 0.05]}
-  lambda_SF: {value: -0.12391835622995886, range: [-0.2, 0.02]}
-  lambda_SE: {value: 0.023451610803155904, range: [-0.05, 0.2]}
-  lambda_EF: {value: -0.27317541249440674, range: [-0.4, 0]}
-  lambda_EE: {value: 0.043083189704991684, range: [0, 0.4]}
-  lambda_WF: {value: 0.08848273152742, range: [-0.2, 0.2]}
-  lambda_WE: {value: -0.18675765447154646, range: [-0.2, 0.2]}
-  lambda_stance_IP: {value: -0.06872677339392938, range: [-0.15, 0.15]}
-  lambda_stance_BFA: {value: -0.10126192001113214, range: [-0.2, 0.1]}
-  lambda_stance_BFP: {value: 0.05532746361597866, range: [-0.15, 0.15]}
-  lambda_stance_VA: {value: -0.019467864157626205, range: [-0.15, 0]}
-  lambda_stance_SF: {value: 0.03912782044662957, range: [-0.15, 0.15]}
-  lambda_stance_SE: {value: 0.08837241996275451, range: [-0.15, 0.15]}
-  lambda_stance_EF: {value: -0.04249971913958419, range: [-0.15, 0.15]}
-  lambda_stance_EE: {value: -0.02959077059719832, range: [-0.15, 0]}
-  lambda_stance_WF: {value: -0.013358746459697923, range: [-0.15, 0.15]}
-  lambda_stance_WE: {value: -0.07867219489806532, range: [-0.15, 0.15]}
-  forelimb_own_load_A: {value: 0.15392471342104178, range: [0, 1]}
-  stance_sweep_H: {value: 0.02405165683385649, range: [0, 0.3]}
-  stance_sweep_F: {value: 0.003272046887399208, range: [0, 0.2]}
-  G_tilt_roll_rate: {value: 1.9586920422030563, range: [0, 2]}
-  G_tilt_pitch_rate: {value: 0.06998742085092921, range: [0, 2]}
+  swing_onset_unload_timeout: {value: 0.0767262205150273}
+  lambda_IP: {value: -0.07394982415673988, range: [-0.2, 0]}
+  lambda_BFA: {value: 0.06068071609885483, range: [0, 0.2]}
+  lambda_VA: {value: 0.14366832244896985, range: [0, 0.2]}
+  lambda_BFP: {value: -0.13792550080447966, range: [-0.2, 0.05]}
+  lambda_SF: {value: -0.1214063908705504, range: [-0.2, 0.02]}
+  lambda_SE: {value: 0.035091522035080924, range: [-0.05, 0.2]}
+  lambda_EF: {value: -0.35639647446084743, range: [-0.4, 0]}
+  lambda_EE: {value: 0.03140052005736218, range: [0, 0.4]}
+  lambda_WF: {value: 0.10408968302281438, range: [-0.2, 0.2]}
+  lambda_WE: {value: -0.14943261116546552, range: [-0.2, 0.2]}
+  lambda_stance_IP: {value: -0.06195158158266583, range: [-0.15, 0.15]}
+  lambda_stance_BFA: {value: -0.08968647161813378, range: [-0.2, 0.1]}
+  lambda_stance_BFP: {value: 0.06357168591363954, range: [-0.15, 0.15]}
+  lambda_stance_VA: {value: -0.018143245416690316, range: [-0.15, 0]}
+  lambda_stance_SF: {value: 0.052355631348195236, range: [-0.15, 0.15]}
+  lambda_stance_SE: {value: 0.07347387151855332, range: [-0.15, 0.15]}
+  lambda_stance_EF: {value: 0.011497169541748684, range: [-0.15, 0.15]}
+  lambda_stance_EE: {value: -0.002880651145664836, range: [-0.15, 0]}
+  lambda_stance_WF: {value: -0.05577095426338936, range: [-0.15, 0.15]}
+  lambda_stance_WE: {value: -0.12932579232465824, range: [-0.15, 0.15]}
+  forelimb_own_load_A: {value: 0.15392471342104178}
+  stance_sweep_H: {value: 0.07683049901569429, range: [0, 0.3]}
+  stance_sweep_F: {value: 0.030063591223379427, range: [0, 0.2]}
+  G_tilt_roll_rate: {value: 3.995687034000297, range: [0, 8]}
+  G_tilt_pitch_rate: {value: 0.06998742085092921}
+  swing_reach_onset: {value: 0.5890180579549187, range: [0.2, 1]}
+  lambda_reach_IP: {value: -0.08782642268223077, range: [-0.35, 0.35]}
+  lambda_reach_BFA: {value: 0.3310161116980809, range: [-0.35, 0.35]}
+  lambda_reach_BFP: {value: 0.002004117414315835, range: [-0.35, 0.35]}
+  lambda_reach_VA: {value: 0.2741850048843088, range: [-0.35, 0.35]}
+  lambda_reach_SF: {value: -0.0410131181124016, range: [-0.35, 0.35]}
+  lambda_reach_SE: {value: 0.09772042327593472, range: [-0.35, 0.35]}
+  lambda_reach_EF: {value: -0.31673966446716734, range: [-0.35, 0.35]}
+  lambda_reach_EE: {value: -0.1294801288533396, range: [-0.35, 0.35]}
+  swing_landing_timeout_H: {value: 0.032004216960747296, range: [0.02, 0.25]}
+  swing_landing_timeout_F: {value: 0.012099308353407001, range: [0, 0.15]}
 options:
   stretch_force_combination: product
   interlimb_force_combination: product
@@ -128,3 +139,4 @@ options:
   stretch_reference: standing
   swing_onset_gate: unload
   ef_swing_drive: excitatory
+  swing_landing: all

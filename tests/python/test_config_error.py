@@ -10,7 +10,7 @@ import felis
 def misspelt_walk(tmp_path, root):
     """configs/walk.yaml with `period:` under controller.cpg misspelt; its own paths absolute."""
     text = (root / "configs" / "walk.yaml").read_text()
-    text = text.replace("models/cat_walking.yaml", str(root / "configs/models/cat_walking.yaml"))
+    text = text.replace("model: models/", "model: " + str(root / "configs/models") + "/")
     text = text.replace("params/optimized.yaml", str(root / "configs/params/optimized.yaml"))
     lines = text.splitlines()
     index = next(i for i, line in enumerate(lines) if line.strip().startswith("period:"))
