@@ -55,6 +55,7 @@ for gait in walk slow trot; do
     run_dir="$out/${gait}_$name"
     # shellcheck disable=SC2086
     "$felis" run "$dir/$gait.yaml" --no-render --set duration=60 --set output.timeseries=false \
+      --set output.plots=false \
       "${common[@]}" $args --out "$run_dir" > /dev/null
     s="$run_dir/summary.yaml"
     printf '| %s | %s | %.2f | %s | %.3f | %.3f | %.2f |\n' "$gait" "$name" "$(value t_stop "$s")" \
