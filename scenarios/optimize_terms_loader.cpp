@@ -46,6 +46,8 @@ MeasureDefaults defaults_of(GaitMeasure measure) {
       return {true, 0.0, 0.0, 1.0};
     case GaitMeasure::speed_fluctuation:
       return {true, 0.0, 0.0, 10.0};
+    case GaitMeasure::pitch_fluctuation:
+      return {true, 0.0, 0.0, 10.0};
     case GaitMeasure::forward_fraction:
       return {true, 0.95, 1.0, 10.0};
     case GaitMeasure::short_liftoffs:

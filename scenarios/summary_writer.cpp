@@ -72,6 +72,7 @@ std::string format_summary(const std::string& scenario_name, const sim::Summary&
   line("phase_error_max", num(s.phase_error_max));
   line("cost_of_transport", num(s.cost_of_transport));
   line("speed_fluctuation", num(s.speed_fluctuation));
+  line("pitch_fluctuation", num(s.pitch_fluctuation));
   line("forward_window_fraction", num(s.forward_window_fraction));
   y << YAML::EndMap;
   return emitted_text(y);

@@ -45,7 +45,7 @@ TEST(SummaryWriter, HasTheContractKeys) {
   const YAML::Node y = YAML::Load(format_summary("walk", sample_summary()));
   for (const char* key :
        {"steady_speed", "stride_length", "cost_of_transport", "cycle", "survived_fraction",
-        "phase_error_max", "speed_fluctuation", "forward_window_fraction"})
+        "phase_error_max", "speed_fluctuation", "pitch_fluctuation", "forward_window_fraction"})
     EXPECT_TRUE(y[key].IsScalar()) << key;
   for (const char* key : {"swing_duration", "foot_clearance", "short_liftoffs"})
     for (const char* leg : {"LF", "RF", "LH", "RH"}) EXPECT_TRUE(y[key][leg].IsScalar()) << key;

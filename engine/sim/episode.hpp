@@ -74,6 +74,7 @@ struct Summary {
   double phase_error_max = 0.0;  // cycles, worst footfall phase error (0.5 no stride, 0 no target)
   double cost_of_transport = 0.0;        // sum S^2 dt / (m g max(distance, 0.01 m)), docs/model.md
   double speed_fluctuation = 0.0;        // m/s, rms of (torso vx - steady_speed)
+  double pitch_fluctuation = 0.0;        // rad, rms of the torso pitch about its mean
   double forward_window_fraction = 0.0;  // fraction of 50 ms windows with mean torso vx > 0
 };
 

@@ -76,6 +76,20 @@ TEST(Episode, StandingCatHasNoStridesSwingsOrEffort) {
   EXPECT_EQ(n, 401);  // 1.000 ... 3.000 s every 5 ms
   EXPECT_NEAR(s.speed_fluctuation, std::sqrt(sq / n), 1e-12);
   EXPECT_LT(s.speed_fluctuation, 0.01);
+  // The same window's torso_pitch, about its own mean: a cat that settles rocks by well under a
+  // degree (0.0175 rad).
+  double pitch_sum = 0.0;
+  for (std::size_t i = 0; i < rec.rows(); ++i)
+    if (rec.at(i, rec.column("t")) >= 1.0 - 1e-9) pitch_sum += rec.at(i, rec.column("torso_pitch"));
+  const double pitch_mean = pitch_sum / n;
+  double pitch_sq = 0.0;
+  for (std::size_t i = 0; i < rec.rows(); ++i)
+    if (rec.at(i, rec.column("t")) >= 1.0 - 1e-9) {
+      const double dp = rec.at(i, rec.column("torso_pitch")) - pitch_mean;
+      pitch_sq += dp * dp;
+    }
+  EXPECT_NEAR(s.pitch_fluctuation, std::sqrt(pitch_sq / n), 1e-9);
+  EXPECT_LT(s.pitch_fluctuation, 0.0175);
 }
 
 // The fallen cat survived t_stop of the 2 s; the toes are recorded for every leg.

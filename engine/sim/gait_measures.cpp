@@ -73,6 +73,13 @@ double speed_fluctuation(const std::vector<double>& forward_speed, double mean) 
   return std::sqrt(sq / forward_speed.size());
 }
 
+double pitch_fluctuation(const std::vector<double>& pitch) {
+  if (pitch.empty()) return 0.0;
+  double sum = 0.0;
+  for (double p : pitch) sum += p;
+  return speed_fluctuation(pitch, sum / pitch.size());  // the same rms, about the series' mean
+}
+
 double forward_window_fraction(const std::vector<double>& time,
                                const std::vector<double>& forward_speed, double window) {
   if (time.size() < 2 || !(window > 0.0)) return 0.0;

@@ -43,6 +43,10 @@ double cost_of_transport(const std::vector<double>& effort, double interval,
 // Root mean square of (forward_speed[k] - mean), m/s; 0 for an empty series.
 double speed_fluctuation(const std::vector<double>& forward_speed, double mean);
 
+// Root mean square of (pitch[k] - mean pitch), rad: how far the torso rocks nose up and down about
+// its own mean attitude, whatever that mean is; 0 for an empty series.
+double pitch_fluctuation(const std::vector<double>& pitch);
+
 // Fraction of the consecutive windows of `window` seconds, the first starting at time.front(),
 // whose mean forward speed (mean of the samples in [start, start + window)) is > 0. Only whole
 // windows count: one whose end the series does not reach is left out. 0 without a whole window.

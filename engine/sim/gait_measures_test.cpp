@@ -101,6 +101,15 @@ TEST(GaitMeasures, SpeedFluctuationIsRmsAboutTheMean) {
   EXPECT_EQ(speed_fluctuation({}, 0.0), 0.0);
 }
 
+TEST(GaitMeasures, PitchFluctuationIsRmsAboutTheSeriesOwnMean) {
+  // Mean -0.1: deviations -0.1, +0.1, -0.1, +0.1 -> rms 0.1, whatever the mean attitude.
+  EXPECT_NEAR(pitch_fluctuation({-0.2, 0.0, -0.2, 0.0}), 0.1, 1e-15);
+  // Mean 1: deviations -1, -1, 2 -> sqrt((1 + 1 + 4) / 3) = sqrt(2).
+  EXPECT_NEAR(pitch_fluctuation({0.0, 0.0, 3.0}), std::sqrt(2.0), 1e-15);
+  EXPECT_EQ(pitch_fluctuation({0.3, 0.3}), 0.0);  // a steady tilt does not rock
+  EXPECT_EQ(pitch_fluctuation({}), 0.0);
+}
+
 TEST(GaitMeasures, ForwardWindowFractionCountsWholeWindowsWithPositiveMeanSpeed) {
   // 21 samples 10 ms apart from t = 2 s: four whole 50 ms windows of 5 samples; the last sample
   // (t = 2.2) starts a fifth window that the series does not fill and is left out.

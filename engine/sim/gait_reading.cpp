@@ -13,6 +13,7 @@ GaitReading gait_reading(const Summary& s) {
   r.cycle = s.cycle;
   r.cost_of_transport = s.cost_of_transport;
   r.speed_fluctuation = s.speed_fluctuation;
+  r.pitch_fluctuation = s.pitch_fluctuation;
   r.forward_fraction = s.forward_window_fraction;
   r.duty_factor = s.gait.duty_factor;
   r.foot_clearance = s.foot_clearance;

@@ -26,6 +26,8 @@ const char* gait_measure_name(GaitMeasure measure) {
       return "cost_of_transport";
     case GaitMeasure::speed_fluctuation:
       return "speed_fluctuation";
+    case GaitMeasure::pitch_fluctuation:
+      return "pitch_fluctuation";
     case GaitMeasure::forward_fraction:
       return "forward_fraction";
     case GaitMeasure::short_liftoffs:
@@ -38,10 +40,13 @@ const char* gait_measure_name(GaitMeasure measure) {
 
 const std::vector<GaitMeasure>& all_gait_measures() {
   static const std::vector<GaitMeasure> measures{
-      GaitMeasure::survival,         GaitMeasure::steady_speed,      GaitMeasure::phase_error,
-      GaitMeasure::duty_factor,      GaitMeasure::stride_length,     GaitMeasure::cycle,
-      GaitMeasure::foot_clearance,   GaitMeasure::cost_of_transport, GaitMeasure::speed_fluctuation,
-      GaitMeasure::forward_fraction, GaitMeasure::short_liftoffs,    GaitMeasure::speed_order};
+      GaitMeasure::survival,          GaitMeasure::steady_speed,
+      GaitMeasure::phase_error,       GaitMeasure::duty_factor,
+      GaitMeasure::stride_length,     GaitMeasure::cycle,
+      GaitMeasure::foot_clearance,    GaitMeasure::cost_of_transport,
+      GaitMeasure::speed_fluctuation, GaitMeasure::pitch_fluctuation,
+      GaitMeasure::forward_fraction,  GaitMeasure::short_liftoffs,
+      GaitMeasure::speed_order};
   return measures;
 }
 
@@ -75,6 +80,8 @@ double scalar_value(GaitMeasure measure, const GaitReading& r) {
       return r.cost_of_transport;
     case GaitMeasure::speed_fluctuation:
       return r.speed_fluctuation;
+    case GaitMeasure::pitch_fluctuation:
+      return r.pitch_fluctuation;
     case GaitMeasure::forward_fraction:
       return r.forward_fraction;
     default:

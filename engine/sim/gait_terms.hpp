@@ -23,6 +23,7 @@ struct GaitReading {
   double cycle = 0.0;                      ///< s, stride period (0: no stride)
   double cost_of_transport = 0.0;          ///< sum S^2 dt / (m g d) (docs/model.md)
   double speed_fluctuation = 0.0;          ///< m/s, rms of the forward speed about its mean
+  double pitch_fluctuation = 0.0;          ///< rad, rms of the torso pitch about its mean
   double forward_fraction = 0.0;           ///< fraction of 50 ms windows moving forward
   std::array<double, 4> duty_factor{};     ///< per leg LF RF LH RH
   std::array<double, 4> foot_clearance{};  ///< m, per leg, mean swing clearance
@@ -43,6 +44,7 @@ enum class GaitMeasure {
   foot_clearance,     ///< m, per leg
   cost_of_transport,  ///< band [0, 0]: minimised
   speed_fluctuation,  ///< m/s; band [0, 0]: minimised
+  pitch_fluctuation,  ///< rad; band [0, 0]: minimised
   forward_fraction,   ///< band [0.95, 1] by default ("no rocking")
   short_liftoffs,     ///< count per leg; band [0, 0]
   speed_order,        ///< across scenarios: factor x v(slower) - v(faster), m/s; band (-inf, 0]

@@ -102,6 +102,7 @@ void SteppedEpisode::record(const body::Sensors& s) {
     window_time_.push_back(s.time);
     window_x_.push_back(s.torso_position[0]);
     window_vx_.push_back(s.torso_velocity[0]);
+    window_pitch_.push_back(s.torso_pitch);
     double effort = 0.0;
     for (double S : stimulations_) effort += S * S;
     window_effort_.push_back(effort);
@@ -209,6 +210,7 @@ EpisodeResult SteppedEpisode::result() const {
   sum.cost_of_transport = cost_of_transport(window_effort_, record_every_ * dt_, window_x_,
                                             sum.mass, spec_.world.gravity);
   sum.speed_fluctuation = speed_fluctuation(window_vx_, sum.steady_speed);
+  sum.pitch_fluctuation = pitch_fluctuation(window_pitch_);
   sum.forward_window_fraction = forward_window_fraction(window_time_, window_vx_, 0.05);
   return result;
 }

@@ -67,7 +67,7 @@ class SteppedEpisode {
   std::array<double, 4> grf_sum_{};
   long measured_ = 0;
   // The measured window's samples, for the gait measures (gait_measures.hpp).
-  std::vector<double> window_time_, window_x_, window_vx_, window_effort_;
+  std::vector<double> window_time_, window_x_, window_vx_, window_pitch_, window_effort_;
   std::array<std::vector<double>, 4> window_stance_, window_toe_;
   long step_ = 0;
   int push_part_ = 0;
