@@ -66,18 +66,27 @@ double cost_of_transport(const std::vector<double>& effort, double interval,
   return sum / (mass * gravity * distance);
 }
 
-double speed_fluctuation(const std::vector<double>& forward_speed, double mean) {
-  if (forward_speed.empty()) return 0.0;
+namespace {
+
+// Root mean square of (series[k] - about); 0 for an empty series.
+double rms_about(const std::vector<double>& series, double about) {
+  if (series.empty()) return 0.0;
   double sq = 0.0;
-  for (double v : forward_speed) sq += (v - mean) * (v - mean);
-  return std::sqrt(sq / forward_speed.size());
+  for (double x : series) sq += (x - about) * (x - about);
+  return std::sqrt(sq / series.size());
+}
+
+}  // namespace
+
+double speed_fluctuation(const std::vector<double>& forward_speed, double mean) {
+  return rms_about(forward_speed, mean);
 }
 
 double pitch_fluctuation(const std::vector<double>& pitch) {
   if (pitch.empty()) return 0.0;
   double sum = 0.0;
   for (double p : pitch) sum += p;
-  return speed_fluctuation(pitch, sum / pitch.size());  // the same rms, about the series' mean
+  return rms_about(pitch, sum / pitch.size());
 }
 
 double forward_window_fraction(const std::vector<double>& time,
