@@ -29,8 +29,10 @@ std::string num(double v) { return number_text(v); }
 
 // Under shared_table_rows: independent both symbols of a two-symbol Table I row are parameters,
 // and the second one must carry a range of its own (a file that frees only the first would
-// otherwise search half the row and leave the other half at a value nobody chose). The error
-// stands at the second symbol's entry, or at the option when the file does not list it.
+// otherwise search half the row and leave the other half at a value nobody chose). A row whose
+// two symbols are both listed without a range is fixed as a whole (a set an earlier search found,
+// held still while a later one moves other values) and loads. The error stands at the second
+// symbol's entry, or at the option when the file does not list it.
 void check_independent_rows(const MapReader& parameters, const MapReader& options,
                             const std::vector<ParameterEntry>& entries) {
   auto entry_named = [&entries](const char* name) -> const ParameterEntry* {
@@ -40,8 +42,9 @@ void check_independent_rows(const MapReader& parameters, const MapReader& option
   };
   for (const reflex::SharedRow& row : reflex::shared_table_rows()) {
     const ParameterEntry* secondary = entry_named(row.secondary);
-    if (secondary != nullptr && secondary->free) continue;
     const ParameterEntry* primary = entry_named(row.primary);
+    if (secondary != nullptr && secondary->free) continue;
+    if (secondary != nullptr && primary != nullptr && !primary->free) continue;  // fixed row
     std::string why = "with shared_table_rows: independent, the second symbol of Table I's row " +
                       std::string(row.primary) + ", " + row.secondary +
                       " is a parameter of its own and needs a range";

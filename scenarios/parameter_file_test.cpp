@@ -114,6 +114,11 @@ TEST(ParameterFile, IndependentRowWithoutRangeIsAnErrorAtItsLine) {
     EXPECT_EQ(e.line, 20) << e.what();
     EXPECT_NE(std::string(e.what()).find("G_SE_L is not listed"), std::string::npos) << e.what();
   }
+  // The whole row fixed (G_SF_L and G_SE_L both without a range): loads, 16 free.
+  std::ofstream(file) << "parameters:\n"
+                      << ranged_rows << "  G_SF_L: {value: 95}\n  G_SE_L: {value: 50.2}\n"
+                      << "options:\n  shared_table_rows: independent\n";
+  EXPECT_EQ(load_parameter_file(file).free_parameters().size(), 16u);
   // The same file tied: the second symbol copies the first, no range needed.
   std::ofstream(file) << "parameters:\n" << ranged_rows << sf_row << "  G_SE_L: {value: 50.2}\n";
   EXPECT_NO_THROW(load_parameter_file(file));
