@@ -178,6 +178,8 @@ ScenarioSpec load_scenario(const std::filesystem::path& file,
   MapReader physics = root.optional_map("physics");
   ep.world.gravity = physics.number_in("gravity", 9.81, Range::at_least(0.0));
   ep.world.solver_iterations = physics.integer_in("solver_iterations", 10, Range::closed(1, 200));
+  ep.world.solver_residual_threshold =
+      physics.number_in("solver_residual_threshold", 0.0, Range::at_least(0.0));
   ep.world.linear_damping = physics.number_in("linear_damping", 0.0, Range::at_least(0.0));
   ep.world.angular_damping = physics.number_in("angular_damping", 0.0, Range::at_least(0.0));
 

@@ -188,6 +188,22 @@ TEST_F(ScenarioFiles, StartVelocityIsReadAndBounded) {
                "within +-5 m/s");
 }
 
+// physics: the solver's iteration cap and its early-stop threshold reach the world; defaults 10
+// and 0 (Bullet's own: never stop early); a negative threshold is an error at its value.
+TEST_F(ScenarioFiles, SolverSettingsAreReadAndBounded) {
+  const ScenarioSpec d = load_scenario(write("default.yaml", scenario("duration: 2")));
+  EXPECT_EQ(d.episode.world.solver_iterations, 10);
+  EXPECT_EQ(d.episode.world.solver_residual_threshold, 0.0);
+  const ScenarioSpec s = load_scenario(write(
+      "solver.yaml",
+      scenario("duration: 2\nphysics: {solver_iterations: 20, solver_residual_threshold: 1e-6}")));
+  EXPECT_EQ(s.episode.world.solver_iterations, 20);
+  EXPECT_DOUBLE_EQ(s.episode.world.solver_residual_threshold, 1e-6);
+  expect_error(
+      write("negative.yaml", scenario("duration: 2\nphysics: {solver_residual_threshold: -1}")), 4,
+      38, "solver_residual_threshold >= 0");
+}
+
 TEST_F(ScenarioFiles, SetOfAMisspeltKeyIsRejected) {
   const fs::path f = write("settypo.yaml", scenario("duration: 2"));
   EXPECT_THROW(load_scenario(f, {"duraton=7"}), config::ConfigError);

@@ -104,6 +104,8 @@ struct CatBody::Impl {
     reference_height = standing_torso_height(model);
     dynamics.setGravity(btVector3(0, 0, -world.gravity));
     dynamics.getSolverInfo().m_numIterations = world.solver_iterations;
+    dynamics.getSolverInfo().m_leastSquaresResidualThreshold =
+        static_cast<btScalar>(world.solver_residual_threshold);
     build_ground();
     build_cat();
     refresh_sensors();

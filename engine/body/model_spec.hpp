@@ -84,11 +84,14 @@ struct ModelSpec {
 
 // The physics world an episode runs in.
 struct WorldSpec {
-  double timestep = 0.001;      // s, physics step
-  double gravity = 9.81;        // m/s^2, along -z
-  double friction = 0.9;        // ground friction coefficient
-  double slope = 0.0;           // rad, ground pitched about y; positive = uphill along +x
-  int solver_iterations = 10;   // Bullet constraint solver iterations
+  double timestep = 0.001;     // s, physics step
+  double gravity = 9.81;       // m/s^2, along -z
+  double friction = 0.9;       // ground friction coefficient
+  double slope = 0.0;          // rad, ground pitched about y; positive = uphill along +x
+  int solver_iterations = 10;  // Bullet constraint solver iterations (at most, see below)
+  // Bullet's m_leastSquaresResidualThreshold: the solver stops before solver_iterations once the
+  // sum of squared impulse changes of an iteration falls to this (N^2 s^2); 0 = never early.
+  double solver_residual_threshold = 0.0;
   double linear_damping = 0.0;  // Bullet multibody base damping (Bullet's default is 0.04)
   double angular_damping = 0.0;
   double drop_height = 0.0;            // m, start this far above the reference standing height
