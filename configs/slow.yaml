@@ -1,14 +1,16 @@
 # The paper's slower lateral-sequence walk: the muscle-reflex controller with the CPG input of this pattern.
 # walk.yaml, slow.yaml and trot.yaml name the same model and parameter file and differ only in
 # controller.cpg (the "stimulation signal to the CPG": coupling pattern, period, drive, stance fraction). The model
-# and parameters are issue 17's stage 30 (docs/results.md); the CPG inputs are that search's:
-#   felis optimize configs/optimize/walk_stage30.yaml
+# and parameters are issue 17's stage 34 (docs/results.md); the CPG inputs are that search's:
+#   felis optimize configs/optimize/walk_stage34.yaml
 name: slow
 model: models/cat_walking_ef2.yaml
 duration: 5.0        # s
 timestep: 0.001      # s, physics step
 record_every: 5      # physics steps per recorded sample (5 ms, the paper's control cycle)
 measure_from: 2.0    # s; speeds, strides and phases from here on (after the start-up)
+physics:
+  solver_iterations: 20 # Bullet's contact solver; 10 are not converged (docs/performance.md)
 terrain:
   friction: 0.9
 start:
@@ -18,11 +20,11 @@ controller:
   params: params/optimized.yaml
   cpg:
     gait: walk        # inter-leg coupling pattern
-    period: 1.0612132841949626 # s, RG cycle period (walk_stage30's, docs/results.md)
-    drive: 1.030969575464795 # tonic drive c of the RG neurons (walk_stage30's)
+    period: 1.0239623288819677 # s, RG cycle period (walk_stage34's, docs/results.md)
+    drive: 1.0530192792771012 # tonic drive c of the RG neurons (walk_stage34's)
     coupling_gain: 0.2
     feedback_gain: 0.0 # foot-contact entrainment of the RG (0 = off)
-    stance_fraction: 0.5775900323163152 # RG extensor-phase fraction (walk_stage30's)
+    stance_fraction: 0.5723029553850222 # RG extensor-phase fraction (walk_stage34's)
 output:
   timeseries: true
   summary: true

@@ -1,6 +1,7 @@
 // Whole-scenario tests: the committed configs run end to end and do what they promise.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/neural/phase_analysis.hpp"
@@ -156,6 +157,65 @@ TEST(Scenario, EachGaitSurvivesFourOfFiveStartConditions) {
     }
     EXPECT_GE(survived, 4) << gait << " survived " << survived << " of 5;" << falls;
   }
+}
+
+// The contact solver of the gait files is converged (docs/performance.md, "Solver iterations"):
+// the trot run with 4 x the file's solver iterations gives the same gait. The gait is chaotic, so
+// single runs are not compared: each setting runs from four drop heights, and the medians over
+// them must agree: the hind feet's clearance within 2 mm, every leg's duty factor within 0.03, the
+// steady speed within 3 %. At 10 iterations the trot of 2026-12-21 (stage 30) lifted its hind
+// feet 10.2-10.6 mm against 4.8-5.0 mm at 40 or 80, the error this catches; 20 against 80 the
+// medians differ by under 1 mm, 0.01 and 1 %.
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct TrotMedians {
+  double speed = 0.0;
+  std::array<double, 4> duty{};
+  std::array<double, 4> clearance{};
+};
+
+TrotMedians trot_medians(const std::vector<std::string>& extra) {
+  std::vector<double> speed;
+  std::array<std::vector<double>, 4> duty, clearance;
+  for (const char* drop : {"0.002", "0.005", "0.010", "0.015"}) {
+    std::vector<std::string> overrides{"duration=20", "measure_from=2",
+                                       std::string("start.drop_height=") + drop};
+    overrides.insert(overrides.end(), extra.begin(), extra.end());
+    const sim::Summary s = run("trot.yaml", overrides).summary;
+    EXPECT_FALSE(s.fell) << "drop " << drop << ": " << s.fall_reason << " at " << s.t_stop;
+    speed.push_back(s.steady_speed);
+    for (int leg = 0; leg < 4; ++leg) {
+      duty[leg].push_back(s.gait.duty_factor[leg]);
+      clearance[leg].push_back(s.foot_clearance[leg]);
+    }
+  }
+  TrotMedians m;
+  m.speed = median(speed);
+  for (int leg = 0; leg < 4; ++leg) {
+    m.duty[leg] = median(duty[leg]);
+    m.clearance[leg] = median(clearance[leg]);
+  }
+  return m;
+}
+
+TEST(Scenario, TheTrotsContactSolverIsConverged) {
+  const int iterations =
+      scenarios::load_scenario(kConfigs / "trot.yaml").episode.world.solver_iterations;
+  const TrotMedians file = trot_medians({});
+  const TrotMedians converged =
+      trot_medians({"physics.solver_iterations=" + std::to_string(4 * iterations)});
+  const std::string which =
+      std::to_string(iterations) + " against " + std::to_string(4 * iterations) + " iterations";
+  EXPECT_NEAR(file.speed, converged.speed, 0.03 * converged.speed) << which;
+  for (int leg = 0; leg < 4; ++leg)
+    EXPECT_NEAR(file.duty[leg], converged.duty[leg], 0.03) << which << ", " << body::kLegNames[leg];
+  for (int leg : {body::LH, body::RH})
+    EXPECT_NEAR(file.clearance[leg], converged.clearance[leg], 0.002)
+        << which << ", " << body::kLegNames[leg];
 }
 
 }  // namespace
