@@ -1,5 +1,7 @@
 #include "engine/reflex/hindlimb_reflex.hpp"
 
+#include <algorithm>
+
 #include "engine/reflex/muscle_layout.hpp"
 #include "engine/reflex/sensor_signals.hpp"
 
@@ -83,11 +85,18 @@ std::array<double, 4> hindlimb_swing_stimulation(const HindlimbInputs& in,
   const std::array<double, 4> reach{p.lambda_reach_IP, p.lambda_reach_BFA, p.lambda_reach_BFP,
                                     p.lambda_reach_VA};
   const bool reaching = in.landing || in_swing_reach(in.swing_progress, p);
+  // With va_swing_reflex: ip_gated, VA's postural reflex fades with the hip-flexor burst: a
+  // stretched knee extensor otherwise brakes the knee flexion that lifts the foot (the shipped
+  // trot's hind feet slid for 0.13 s), while cats' vastii are silent through the flexion of swing.
+  const double va_gate =
+      p.options.va_swing_reflex == VaSwingReflex::ip_gated ? 1.0 - std::clamp(Y_IP, 0.0, 1.0) : 1.0;
   for (int m = 0; m < 4; ++m) {
-    s[m] += reaching ? swing_set_point_feedback(in.fibre_length[m], in.optimal_length[m],
-                                                in.fibre_velocity[m], reach[m], p)
-                     : swing_posture_feedback(in.fibre_length[m], in.optimal_length[m],
-                                              in.fibre_velocity[m], in.Y, own_Y[m], lambda[m], p);
+    s[m] += reaching
+                ? swing_set_point_feedback(in.fibre_length[m], in.optimal_length[m],
+                                           in.fibre_velocity[m], reach[m], p)
+                : (m == hind::VA ? va_gate : 1.0) *
+                      swing_posture_feedback(in.fibre_length[m], in.optimal_length[m],
+                                             in.fibre_velocity[m], in.Y, own_Y[m], lambda[m], p);
   }
   return clip_stimulations(s);
 }

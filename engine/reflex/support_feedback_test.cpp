@@ -257,6 +257,34 @@ TEST(SupportFeedback, SwingPosturalReflexWaitsForThePfBurstToEnd) {
   EXPECT_NEAR(hindlimb_swing_stimulation(in, p)[hind::VA], 0.1, kTol);
 }
 
+// va_swing_reflex: ip_gated scales VA's swing postural reflex by (1 - Y_IP) (held posture, so the
+// reflex alone would run through the burst); the reach set points are not gated.
+TEST(SupportFeedback, IpGatedVaSwingReflexFadesWithTheHipFlexorBurst) {
+  ControllerParams p = quiet_params();
+  p.G_BFA_Y = p.G_IP_Y = p.G_VA_Y = p.C_VA = p.G_BFP_Y = p.C_BFP = p.G_BFP_FS = 0.0;
+  p.G_BFA_LS = p.G_IP_LS = 0.0;
+  p.options.swing_posture = SwingPosture::held;
+  p.G_swing_L = 10.0;
+  p.G_swing_V = 1.0;
+  HindlimbInputs in = hind_inputs();  // VA: l/l_opt - 1 = 0.02, v/l_opt = 0.1; lambda_VA = 0
+  in.Y = {0.75, 0.0};                 // Y_IP = PF_1 = 0.75
+  // full: 0.1 + 10 * 0.02 + 1 * 0.1 = 0.4 whatever Y
+  const auto full = hindlimb_swing_stimulation(in, p);
+  EXPECT_NEAR(full[hind::VA], 0.4, kTol);
+  p.options.va_swing_reflex = VaSwingReflex::ip_gated;
+  // gated: 0.1 + (1 - 0.75) * 0.3 = 0.175; the other three muscles unchanged
+  const auto s = hindlimb_swing_stimulation(in, p);
+  EXPECT_NEAR(s[hind::VA], 0.175, kTol);
+  for (int m : {hind::IP, hind::BFA, hind::BFP}) EXPECT_EQ(s[m], full[m]) << m;
+  in.Y = {1.0, 0.0};
+  EXPECT_NEAR(hindlimb_swing_stimulation(in, p)[hind::VA], 0.1, kTol);
+  // Reaching (late in the flexor phase): VA's reach set point, not gated.
+  p.swing_reach_onset = 0.5;
+  in.swing_progress = 0.8;
+  p.lambda_reach_VA = 0.0;
+  EXPECT_NEAR(hindlimb_swing_stimulation(in, p)[hind::VA], 0.4, kTol);
+}
+
 TEST(SupportFeedback, ExcitatoryElbowFlexorDriveOfEq25) {
   ControllerParams p = quiet_params();
   p.S0_EF = 0.1;
