@@ -88,8 +88,11 @@ std::array<double, 4> hindlimb_swing_stimulation(const HindlimbInputs& in,
   // With va_swing_reflex: ip_gated, VA's postural reflex fades with the hip-flexor burst: a
   // stretched knee extensor otherwise brakes the knee flexion that lifts the foot (the shipped
   // trot's hind feet slid for 0.13 s), while cats' vastii are silent through the flexion of swing.
-  const double va_gate =
-      p.options.va_swing_reflex == VaSwingReflex::ip_gated ? 1.0 - std::clamp(Y_IP, 0.0, 1.0) : 1.0;
+  // With silent, it is off until the reach set points take over.
+  const double va_gate = p.options.va_swing_reflex == VaSwingReflex::ip_gated
+                             ? 1.0 - std::clamp(Y_IP, 0.0, 1.0)
+                         : p.options.va_swing_reflex == VaSwingReflex::silent ? 0.0
+                                                                              : 1.0;
   for (int m = 0; m < 4; ++m) {
     s[m] += reaching
                 ? swing_set_point_feedback(in.fibre_length[m], in.optimal_length[m],

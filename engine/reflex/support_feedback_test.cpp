@@ -285,6 +285,32 @@ TEST(SupportFeedback, IpGatedVaSwingReflexFadesWithTheHipFlexorBurst) {
   EXPECT_NEAR(hindlimb_swing_stimulation(in, p)[hind::VA], 0.4, kTol);
 }
 
+// va_swing_reflex: silent leaves VA without its swing postural reflex until the reach phase,
+// whatever Y does; the reach set point then drives it as under full.
+TEST(SupportFeedback, SilentVaSwingReflexWaitsForTheReach) {
+  ControllerParams p = quiet_params();
+  p.G_BFA_Y = p.G_IP_Y = p.G_VA_Y = p.C_VA = p.G_BFP_Y = p.C_BFP = p.G_BFP_FS = 0.0;
+  p.G_BFA_LS = p.G_IP_LS = 0.0;
+  p.options.swing_posture = SwingPosture::held;
+  p.options.va_swing_reflex = VaSwingReflex::silent;
+  p.G_swing_L = 10.0;
+  p.G_swing_V = 1.0;
+  p.swing_reach_onset = 0.5;
+  p.lambda_reach_VA = 0.0;
+  HindlimbInputs in = hind_inputs();  // VA: l/l_opt - 1 = 0.02, v/l_opt = 0.1; lambda_VA = 0
+  for (double Y_IP : {0.0, 0.75}) {
+    in.Y = {Y_IP, 0.0};
+    in.swing_progress = 0.2;  // flexor phase: only S0_VA = 0.1
+    EXPECT_NEAR(hindlimb_swing_stimulation(in, p)[hind::VA], 0.1, kTol) << Y_IP;
+    in.swing_progress = 0.8;  // reaching: 0.1 + 10 * 0.02 + 1 * 0.1 = 0.4
+    EXPECT_NEAR(hindlimb_swing_stimulation(in, p)[hind::VA], 0.4, kTol) << Y_IP;
+  }
+  // Landing (the RG burst over, the foot still up) counts as reaching too.
+  in.swing_progress = 0.2;
+  in.landing = true;
+  EXPECT_NEAR(hindlimb_swing_stimulation(in, p)[hind::VA], 0.4, kTol);
+}
+
 TEST(SupportFeedback, ExcitatoryElbowFlexorDriveOfEq25) {
   ControllerParams p = quiet_params();
   p.S0_EF = 0.1;
