@@ -1,6 +1,7 @@
 #include "scenarios/episode_objective.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -30,17 +31,24 @@ PaperObjective::PaperObjective(std::shared_ptr<const ScenarioInstances> instance
                                VariantAggregate variant_aggregate)
     : instances_(std::move(instances)),
       scenario_aggregate_(scenario_aggregate),
-      variant_aggregate_(variant_aggregate) {}
+      variant_aggregate_(variant_aggregate) {
+  for (std::size_t s = 0; s < instances_->scenario_count(); ++s)
+    measure_names_.push_back(instances_->scenario_name(s) + ".steady_speed");
+}
 
 optimize::Evaluation PaperObjective::evaluate(const std::vector<double>& x) const {
   optimize::Evaluation combined;
+  std::vector<double> speeds;
   for (std::size_t s = 0; s < instances_->scenario_count(); ++s) {
     std::vector<double> f1, f2;
+    double speed = std::numeric_limits<double>::infinity();
     for (std::size_t v = 0; v < instances_->variant_count(); ++v) {
       const sim::Summary summary = run_candidate_episode(*instances_, s, v, x).summary;
       f1.push_back(summary.fitness.F1);
       f2.push_back(summary.fitness.F2);
+      speed = std::min(speed, summary.fell ? 0.0 : summary.steady_speed);
     }
+    speeds.push_back(speed);
     const double scenario_f1 = combine_variants(f1, variant_aggregate_);
     const double scenario_f2 = combine_variants(f2, variant_aggregate_);
     if (combined.empty()) {
@@ -53,6 +61,7 @@ optimize::Evaluation PaperObjective::evaluate(const std::vector<double>& x) cons
       combined[1] = std::max(combined[1], scenario_f2);
     }
   }
+  combined.insert(combined.end(), speeds.begin(), speeds.end());
   return combined;
 }
 

@@ -1,7 +1,8 @@
 // The optimiser's objectives for the simulated cat. Every candidate runs every scenario of the
 // optimise file under every start-condition variant (ScenarioInstances):
 //  - PaperObjective (`objective: paper`): F1 and F2 of eqs 28-33, combined over the scenarios by
-//    `aggregate` (sum | worst) and over the variants by `variant_aggregate` (worst | mean);
+//    `aggregate` (sum | worst) and over the variants by `variant_aggregate` (worst | mean), with
+//    each scenario's steady speed reported beside (what `compromise.min_steady_speed` reads);
 //  - GaitObjective (`objective: gait`): the gait terms (engine/sim/gait_terms.hpp) over the
 //    episodes' summaries, summed into one cost (CMA-ES) or grouped into objectives with the
 //    constraint terms added to each (NSGA-II), with the measures the terms read reported beside.
@@ -34,11 +35,15 @@ class PaperObjective final : public optimize::Objective {
   PaperObjective(std::shared_ptr<const ScenarioInstances> instances,
                  optimize::Aggregate scenario_aggregate, VariantAggregate variant_aggregate);
   std::size_t dimension() const override { return instances_->dimension(); }
-  /// (F1, F2). Thread-safe: every call builds its own worlds.
+  /// "<scenario>.steady_speed" for every scenario: the lowest over the variants of the episode's
+  /// steady speed, 0 for an episode that fell (a cat that falls does not walk).
+  std::vector<std::string> measure_names() const override { return measure_names_; }
+  /// (F1, F2), then the measures. Thread-safe: every call builds its own worlds.
   optimize::Evaluation evaluate(const std::vector<double>& x) const override;
 
  private:
   std::shared_ptr<const ScenarioInstances> instances_;
+  std::vector<std::string> measure_names_;
   optimize::Aggregate scenario_aggregate_;
   VariantAggregate variant_aggregate_;
 };

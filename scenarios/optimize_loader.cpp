@@ -32,6 +32,11 @@ void read_nsga2_settings(MapReader& root, optimize::Nsga2Settings& s) {
                 s.crossover_distribution_index, Range{0.0, 1.0, true, false});
   read_operator(root.optional_map("mutation"), s.mutation_probability,
                 s.mutation_distribution_index, Range::closed(0.0, 1.0));
+  MapReader compromise = root.optional_map("compromise");
+  if (compromise.has("min_steady_speed")) {
+    s.compromise_min_steady_speed =
+        compromise.number_in("min_steady_speed", 0.0, Range::at_least(0.0));
+  }
   root.ignore("cmaes");
 }
 
@@ -47,7 +52,7 @@ void read_cmaes_settings(MapReader& root, optimize::CmaesSettings& s) {
   s.max_restarts = static_cast<unsigned>(c.integer_in("max_restarts", 9, Range::at_least(0)));
   s.ftol = c.number_in("ftol", s.ftol, Range::at_least(0.0));
   s.xtol = c.number_in("xtol", s.xtol, Range::at_least(0.0));
-  for (const char* key : {"crossover", "mutation", "initial_spread"}) {
+  for (const char* key : {"crossover", "mutation", "initial_spread", "compromise"}) {
     if (root.has(key))
       root.fail(key, std::string(key) + " is an NSGA-II setting (algorithm: cmaes)");
   }
@@ -129,6 +134,14 @@ void check_objective_fits_algorithm(const MapReader& root, const OptimizeSpec& s
                 "use objective: gait, or algorithm: nsga2");
     }
     return;
+  }
+  // The steady speeds it reads are measures of objective: paper (one per scenario).
+  if (spec.settings.compromise_min_steady_speed &&
+      (spec.problem == OptimizeProblem::zdt1 || spec.objective == ObjectiveKind::gait)) {
+    root.optional_map("compromise")
+        .fail("min_steady_speed",
+              "the compromise's speed floor reads the scenarios' steady speeds that objective: "
+              "paper reports (problem: episodes)");
   }
   if (spec.objective == ObjectiveKind::gait) {
     const auto objectives = std::count_if(spec.terms.begin(), spec.terms.end(),

@@ -82,6 +82,26 @@ TEST(LoadOptimizeSpec, AnalyticProblemNeedsNoScenarios) {
   EXPECT_DOUBLE_EQ(spec.settings.mutation_distribution_index, 50.0);
 }
 
+TEST(LoadOptimizeSpec, CompromiseSpeedFloorBelongsToThePaperObjective) {
+  EXPECT_FALSE(load_optimize_spec(kConfigs / "optimize.yaml").settings.compromise_min_steady_speed);
+  const OptimizeSpec spec = load_optimize_spec(write_config(
+      "paper_compromise.yaml", "population: 8\nscenarios: [" + (kConfigs / "walk.yaml").string() +
+                                   "]\nparameters: " + (kConfigs / "params/paper.yaml").string() +
+                                   "\ncompromise:\n  min_steady_speed: 0.15\n"));
+  ASSERT_TRUE(spec.settings.compromise_min_steady_speed);
+  EXPECT_DOUBLE_EQ(*spec.settings.compromise_min_steady_speed, 0.15);
+  const fs::path zdt1 =
+      write_config("zdt1_compromise.yaml", kZdt1 + "compromise:\n  min_steady_speed: 0.1\n");
+  EXPECT_NE(error_of(zdt1).find("zdt1_compromise.yaml:8:21: error: the compromise's speed floor "
+                                "reads the scenarios' steady speeds"),
+            std::string::npos)
+      << error_of(zdt1);
+  const fs::path negative =
+      write_config("negative_compromise.yaml", kZdt1 + "compromise:\n  min_steady_speed: -1\n");
+  EXPECT_NE(error_of(negative).find("negative_compromise.yaml:8:21: error:"), std::string::npos)
+      << error_of(negative);
+}
+
 TEST(LoadOptimizeSpec, PopulationPagmoRefusesIsExplainedAtTheValue) {
   const fs::path file = write_config("pop10.yaml", kZdt1);
   EXPECT_EQ(error_of(file, {"population=10"}),

@@ -179,6 +179,28 @@ Evaluation best_for_progress(const std::vector<Evaluation>& values, std::size_t 
 
 }  // namespace
 
+std::vector<std::size_t> members_at_least_as_fast(const std::vector<std::size_t>& front,
+                                                  const std::vector<Evaluation>& values,
+                                                  const std::vector<std::string>& value_names,
+                                                  double min_speed) {
+  const std::string suffix = ".steady_speed";
+  std::vector<std::size_t> speed_columns;
+  for (std::size_t k = 0; k < value_names.size(); ++k) {
+    const std::string& name = value_names[k];
+    if (name.size() > suffix.size() &&
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      speed_columns.push_back(k);
+  }
+  if (speed_columns.empty()) return front;
+  std::vector<std::size_t> members;
+  for (std::size_t i : front) {
+    bool fast_enough = true;
+    for (std::size_t k : speed_columns) fast_enough = fast_enough && values[i][k] >= min_speed;
+    if (fast_enough) members.push_back(i);
+  }
+  return members;
+}
+
 std::string settings_problem(const Nsga2Settings& s, const std::vector<FreeParameter>& parameters) {
   if (s.population < 8 || s.population % 4 != 0) {
     const unsigned lower = std::max(8u, s.population / 4 * 4);
@@ -327,7 +349,23 @@ OptimizationResult run_nsga2(const Objective& objective,
   const std::vector<std::vector<double>> f = result.objective_vectors();
   result.rank = nondominated_ranks(f);
   result.pareto = pareto_indices(f);
-  result.compromise = compromise_index(f, result.pareto);
+  std::vector<std::size_t> candidates = result.pareto;
+  if (settings.compromise_min_steady_speed) {
+    const double min_speed = *settings.compromise_min_steady_speed;
+    candidates = members_at_least_as_fast(result.pareto, result.values, run.value_names, min_speed);
+    const std::string speed = format_number(min_speed);
+    if (candidates.empty()) {
+      progress.note("no front member reaches a steady speed of " + speed +
+                    " m/s in every scenario: the compromise is chosen from the whole front");
+      candidates = result.pareto;
+    } else {
+      progress.note(std::to_string(candidates.size()) + " of " +
+                    std::to_string(result.pareto.size()) +
+                    " front members reach a steady speed of " + speed +
+                    " m/s in every scenario: the compromise is chosen among them");
+    }
+  }
+  result.compromise = compromise_index(f, candidates);
   result.best_x = result.x[result.compromise];
   result.best_values = result.values[result.compromise];
   result.generations_done = generation;

@@ -5,6 +5,7 @@
 // docs/optimize.md.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,19 @@ struct Nsga2Settings {
   /// individual 0 at the parameter file's values and the others at value + initial_spread x
   /// (upper - lower) x U(-1, 1), clipped to the range (a search started from a known solution).
   double initial_spread = 0.0;
+  /// The compromise is chosen among the front members whose every "<scenario>.steady_speed"
+  /// measure is at least this (m/s; `compromise.min_steady_speed`), or from the whole front if
+  /// none is (a note in the log says so). Unset (default): the whole front. Never changes the
+  /// evolution, only which member is the answer.
+  std::optional<double> compromise_min_steady_speed;
 };
+
+/// The front members (indices into values) whose every measure named "<...>.steady_speed" is at
+/// least min_speed: all of `front` if no measure has such a name.
+std::vector<std::size_t> members_at_least_as_fast(const std::vector<std::size_t>& front,
+                                                  const std::vector<Evaluation>& values,
+                                                  const std::vector<std::string>& value_names,
+                                                  double min_speed);
 
 /// "" if pagmo's NSGA-II accepts these settings and bounds; otherwise the reason, in our words
 /// (e.g. "population must be a multiple of 4 and at least 8 (NSGA-II pairs parents in

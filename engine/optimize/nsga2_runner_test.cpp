@@ -109,6 +109,51 @@ TEST(RunNsga2, WritesEveryGenerationParetoAndCheckpoint) {
   }
 }
 
+// One decision value x in [0, 1] on a front where every point is optimal: F1 = x,
+// F2 = (1 - x)^2, with the measure "walk.steady_speed" = 1 - x (the faster, the dearer in F1).
+class SpeedTradeOff : public Objective {
+ public:
+  std::size_t dimension() const override { return 1; }
+  std::vector<std::string> measure_names() const override { return {"walk.steady_speed"}; }
+  Evaluation evaluate(const std::vector<double>& x) const override {
+    return {x[0], (1.0 - x[0]) * (1.0 - x[0]), 1.0 - x[0]};
+  }
+};
+
+TEST(MembersAtLeastAsFast, KeepsTheMembersFastEnoughInEveryScenario) {
+  const std::vector<Evaluation> values{
+      {1, 1, 0.3, 0.2}, {1, 1, 0.1, 0.4}, {1, 1, 0.25, 0.15}, {1, 1, 0.5, 0.5}};
+  const std::vector<std::string> names{"F1", "F2", "walk.steady_speed", "slow.steady_speed"};
+  EXPECT_EQ(members_at_least_as_fast({0, 1, 2, 3}, values, names, 0.15),
+            (std::vector<std::size_t>{0, 2, 3}));
+  EXPECT_EQ(members_at_least_as_fast({1, 2}, values, names, 0.6), std::vector<std::size_t>{});
+  // Without speed measures (ZDT1) every member stays.
+  EXPECT_EQ(members_at_least_as_fast({0, 1}, values, {"F1", "F2", "a", "b"}, 9.0),
+            (std::vector<std::size_t>{0, 1}));
+}
+
+TEST(RunNsga2, CompromiseSpeedFloorPicksAmongTheFastMembers) {
+  const SpeedTradeOff objective;
+  const std::vector<FreeParameter> parameters{{"x", 0.0, 1.0}};
+  Nsga2Settings settings = tiny_settings(2);
+  settings.population = 16;
+  settings.generations = 10;
+  // Without the floor, the point nearest the ideal on the normalised front (x, (1 - x)^2) has
+  // x near 0.41 (the minimum of x^2 + (1 - x)^4), so a speed near 0.59.
+  const OptimizationResult plain = run_in(fresh_folder("plain"), objective, parameters, settings);
+  EXPECT_LT(plain.best_values[2], 0.8);
+  settings.compromise_min_steady_speed = 0.8;
+  const OptimizationResult floored =
+      run_in(fresh_folder("floored"), objective, parameters, settings);
+  EXPECT_GE(floored.best_values[2], 0.8);
+  // The floor only chooses: the same evolution, the same front.
+  EXPECT_EQ(floored.pareto, plain.pareto);
+  EXPECT_EQ(floored.x, plain.x);
+  // Nobody that fast: the whole front, as without a floor.
+  settings.compromise_min_steady_speed = 2.0;
+  EXPECT_EQ(run_in(fresh_folder("none"), objective, parameters, settings).best_x, plain.best_x);
+}
+
 TEST(RunNsga2, SameSeedSameFilesWhateverTheThreadCount) {
   const Zdt1Objective zdt1(4);
   std::string reference_pareto, reference_last;
