@@ -67,7 +67,14 @@ std::string answer_header(const OptimizeSpec& spec, const optimize::Objective& o
     header += "felis optimize '" + spec.name +
               "': NSGA-II, the compromise solution of the final Pareto front,\n"
               "the front member closest to the ideal point once the objectives are normalised "
-              "to [0, 1]\nover the front.\n";
+              "to [0, 1]\nover the front";
+    if (spec.settings.compromise_min_steady_speed) {
+      header += "'s members that reach a steady speed of " +
+                optimize::format_number(*spec.settings.compromise_min_steady_speed) +
+                " m/s in every scenario\n(compromise.min_steady_speed; the whole front if "
+                "none does)";
+    }
+    header += ".\n";
   }
   header += values_text(objective, r.best_values) + "\nGeneration " +
             std::to_string(r.generations_done) + ", seed " + std::to_string(seed) +
