@@ -11,6 +11,10 @@
 #    makes an early fall cheaper);
 #  - F1 also counts the footfall phase error, 2e4 per cycle (phase_gain; 1.5 cycles without a
 #    stride), so a pattern that does not step costs as much as 1.5 m of distance.
+# The compromise (best.yaml) is the member nearest the ideal point among the front members that
+# reach 0.15 m/s in all three patterns (compromise.min_steady_speed; issue 17's floor for the slow
+# walk): without the floor it stepped in place around stages 15, 30 and 34, because F2 falls as the
+# cat slows (docs/optimize.md, "The compromise").
 # `felis figures` draws Fig. 4 from the record with the most generations under
 # results/optimization/ (this one: 65 files).
 #   felis optimize configs/optimize/fig4_nsga2.yaml [--threads N] [--resume]
@@ -33,3 +37,5 @@ scenarios:
   - fig4/slow.yaml
   - fig4/trot.yaml
 parameters: ../../results/optimization/walk_stage34/best.yaml
+compromise:
+  min_steady_speed: 0.15
