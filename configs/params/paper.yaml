@@ -190,6 +190,7 @@ options:
   vestibular_side: both                  # vestibular reflex on every stance leg, signed, or only on the low side (both | low)
   stretch_reference: optimal             # eqs 8, 9, 16, 17: stance stretch from l_opt, or from the standing fibre length (optimal | standing)
   swing_onset_gate: none                 # swing_onset: cpg: the RG crossing alone, or also the foot unloaded below swing_onset_unload (none | unload)
+  swing_onset_support: none              # swing_onset_gate: unload: a hind leg's swing also waits until the other hind foot is loaded (its stance detector) (none | hind_pair)
   swing_onset_early: none                # swing_onset: cpg: an unloaded leg may also swing in its late extensor phase (none | forelimbs | all)
   swing_landing: none                    # swing_onset: cpg: legs whose swing law, its burst over with the foot in the air, goes on as a landing until touch-down (none | hindlimbs | forelimbs | all)
   pf_onset: rg                           # PF bursts from the RG flexor burst, or from the leg's swing law onset (rg | swing_law)

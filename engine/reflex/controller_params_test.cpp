@@ -47,7 +47,7 @@ TEST(OptionTable, NamesUniqueAndChoicesRoundTrip) {
     EXPECT_FALSE(option.set("no_such_choice"));
     EXPECT_EQ(option.get(), before);
   }
-  EXPECT_EQ(names.size(), 30u);  // 17 readings of the paper + 13 options of ours
+  EXPECT_EQ(names.size(), 31u);  // 17 readings of the paper + 14 options of ours
 }
 
 TEST(OptionTable, SetChangesTheEnumField) {

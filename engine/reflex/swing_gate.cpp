@@ -18,7 +18,7 @@ SwingGate::SwingGate(const ControllerParams& params, bool early, bool landing, b
       landing_timeout_(forelimb ? params.swing_landing_timeout_F : params.swing_landing_timeout_H),
       lands_(landing && landing_timeout_ > 0.0) {}
 
-bool SwingGate::update(bool loaded, double rg_output, double t, double load) {
+bool SwingGate::update(bool loaded, double rg_output, double t, double load, bool partner_loaded) {
   if (onset_ == SwingOnset::load) {
     in_swing_ = !loaded;
     return !in_swing_;
@@ -38,7 +38,7 @@ bool SwingGate::update(bool loaded, double rg_output, double t, double load) {
   // starts on a loaded foot rather than not at all, so a leg whose load never moves away (a fast
   // walk's forelimb) cannot stand through its burst.
   const bool waited_out = unload_timeout_ > 0.0 && t - requested_at_ >= unload_timeout_;
-  if (requested_ && (load < unload_ || waited_out)) {
+  if (requested_ && ((load < unload_ && partner_loaded) || waited_out)) {
     in_swing_ = true;
     requested_ = false;
   }
@@ -117,13 +117,20 @@ SwingGate leg_gate(const ControllerParams& params, bool forelimb) {
 
 LegSwingGates::LegSwingGates(const ControllerParams& params)
     : gates_{leg_gate(params, true), leg_gate(params, true), leg_gate(params, false),
-             leg_gate(params, false)} {}
+             leg_gate(params, false)},
+      hind_pair_(params.options.swing_onset_support == SwingOnsetSupport::hind_pair) {}
 
 const std::array<bool, 4>& LegSwingGates::update(const std::array<bool, 4>& loaded,
                                                  const std::array<double, 4>& rg_output, double t,
                                                  const std::array<double, 4>& load) {
-  for (int leg = 0; leg < 4; ++leg)
-    stance_law_[leg] = gates_[leg].update(loaded[leg], rg_output[leg], t, load[leg]);
+  // With swing_onset_support = hind_pair a hind leg lifts only onto the other hind foot: the
+  // trot's pelvis fell 11-20 mm in the first 40-60 ms of each hind swing, both hind feet then
+  // carrying 5.5-7 N (docs/model.md, "Hind support at the changeover").
+  for (int leg = 0; leg < 4; ++leg) {
+    const bool partner_loaded = !hind_pair_ || leg < 2 || loaded[leg == 2 ? 3 : 2];
+    stance_law_[leg] =
+        gates_[leg].update(loaded[leg], rg_output[leg], t, load[leg], partner_loaded);
+  }
   return stance_law_;
 }
 

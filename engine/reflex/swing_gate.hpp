@@ -47,7 +47,10 @@ class SwingGate {
   // One sample at time t [s]: the leg's foot load flag (stance detector), RG output (y_f - y_e)
   // and foot load [body weight] (read only with swing_onset_gate = unload). Returns true when the
   // leg runs its stance law. Before swing_onset_delay no crossing starts a swing.
-  bool update(bool loaded, double rg_output, double t = kNoTime, double load = 0.0);
+  // partner_loaded: with swing_onset_support = hind_pair, whether the other hind foot is loaded
+  // (a hind leg's swing request then also waits for it; true = no such wait).
+  bool update(bool loaded, double rg_output, double t = kNoTime, double load = 0.0,
+              bool partner_loaded = true);
   bool stance_law() const { return !in_swing_; }
   // In its swing law after the burst, the foot still in the air (as of the last update).
   bool landing() const { return landing_; }
@@ -103,6 +106,7 @@ class LegSwingGates {
  private:
   std::array<SwingGate, 4> gates_;
   std::array<bool, 4> stance_law_{true, true, true, true};
+  bool hind_pair_ = false;  // options.swing_onset_support == hind_pair
 };
 
 }  // namespace felis::reflex

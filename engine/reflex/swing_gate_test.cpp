@@ -141,6 +141,28 @@ TEST(SwingGate, UnloadGateWaitsForTheOtherLegsToTakeTheWeight) {
   EXPECT_TRUE(gate.update(true, 0.1, kNoTime, 0.3));    // touch-down after the burst: stance
 }
 
+// swing_onset_support: hind_pair: an unloaded hind leg's request waits until the other hind
+// foot is loaded; the forelimbs do not wait.
+TEST(LegSwingGates, HindPairWaitsForTheOtherHindFoot) {
+  ControllerParams p = unload_params(0.3, 0.1);
+  p.options.swing_onset_support = SwingOnsetSupport::hind_pair;
+  LegSwingGates gates{p};
+  const std::array<double, 4> unloaded{0.0, 0.0, 0.0, 0.0};
+  gates.update({true, true, true, false}, {-0.2, -0.2, -0.2, -0.2}, kNoTime, unloaded);
+  // LF and LH cross 0.3, both unloaded; RH is in the air: LF swings, LH waits.
+  auto law = gates.update({true, true, true, false}, {0.4, -0.2, 0.4, -0.2}, kNoTime, unloaded);
+  EXPECT_FALSE(law[0]);
+  EXPECT_TRUE(law[2]);
+  // RH touches down: LH's request goes through.
+  law = gates.update({true, true, true, true}, {0.5, -0.2, 0.5, -0.2}, kNoTime, unloaded);
+  EXPECT_FALSE(law[2]);
+  // Without the option, LH would have swung at once.
+  LegSwingGates plain{unload_params(0.3, 0.1)};
+  plain.update({true, true, true, false}, {-0.2, -0.2, -0.2, -0.2}, kNoTime, unloaded);
+  EXPECT_FALSE(
+      plain.update({true, true, true, false}, {0.4, -0.2, 0.4, -0.2}, kNoTime, unloaded)[2]);
+}
+
 TEST(SwingGate, UnloadGateDropsABurstThatEndsOnALoadedFoot) {
   SwingGate gate{unload_params(0.3, 0.1)};
   EXPECT_TRUE(gate.update(true, 0.0, kNoTime, 0.5));
