@@ -196,4 +196,4 @@ options:
   pf_onset: rg                           # PF bursts from the RG flexor burst, or from the leg's swing law onset (rg | swing_law)
   forelimb_force_A: contralateral        # forelimb F^A (eqs 16-18, 20): the other forelimb's load, or the leg's own (contralateral | own)
   stance_sweep_early_stance: hold_end    # stance sweep of a stance law begun in the RG flexor tail: set points held retracted, or the sweep restarted (hold_end | restart)
-  va_swing_reflex: full                  # hind VA's swing postural reflex: as every muscle's, or scaled by (1 - Y_IP) (full | ip_gated | silent)
+  va_swing_reflex: full                  # hind VA's swing postural reflex: as every muscle's, scaled by (1 - Y_IP), or off until the reach (full | ip_gated | silent)

@@ -25,6 +25,22 @@ double stance_stretch(const HindlimbInputs& in, const ControllerParams& p, int m
   return stretch_term(l, offset, p.options.stretch_rectification);
 }
 
+// The factor on VA's swing postural reflex (options.va_swing_reflex). With ip_gated it fades with
+// the hip-flexor burst: a stretched knee extensor otherwise brakes the knee flexion that lifts the
+// foot (the shipped trot's hind feet slid for 0.13 s), while cats' vastii are silent through the
+// flexion of swing. With silent it is off until the reach set points take over.
+double va_swing_reflex_gate(VaSwingReflex mode, double Y_IP) {
+  switch (mode) {
+    case VaSwingReflex::ip_gated:
+      return 1.0 - std::clamp(Y_IP, 0.0, 1.0);
+    case VaSwingReflex::silent:
+      return 0.0;
+    case VaSwingReflex::full:
+      break;
+  }
+  return 1.0;
+}
+
 }  // namespace
 
 std::array<double, 4> hindlimb_stance_stimulation(const HindlimbInputs& in,
@@ -85,14 +101,7 @@ std::array<double, 4> hindlimb_swing_stimulation(const HindlimbInputs& in,
   const std::array<double, 4> reach{p.lambda_reach_IP, p.lambda_reach_BFA, p.lambda_reach_BFP,
                                     p.lambda_reach_VA};
   const bool reaching = in.landing || in_swing_reach(in.swing_progress, p);
-  // With va_swing_reflex: ip_gated, VA's postural reflex fades with the hip-flexor burst: a
-  // stretched knee extensor otherwise brakes the knee flexion that lifts the foot (the shipped
-  // trot's hind feet slid for 0.13 s), while cats' vastii are silent through the flexion of swing.
-  // With silent, it is off until the reach set points take over.
-  const double va_gate = p.options.va_swing_reflex == VaSwingReflex::ip_gated
-                             ? 1.0 - std::clamp(Y_IP, 0.0, 1.0)
-                         : p.options.va_swing_reflex == VaSwingReflex::silent ? 0.0
-                                                                              : 1.0;
+  const double va_gate = va_swing_reflex_gate(p.options.va_swing_reflex, Y_IP);
   for (int m = 0; m < 4; ++m) {
     s[m] += reaching
                 ? swing_set_point_feedback(in.fibre_length[m], in.optimal_length[m],

@@ -257,14 +257,24 @@ TEST(SupportFeedback, SwingPosturalReflexWaitsForThePfBurstToEnd) {
   EXPECT_NEAR(hindlimb_swing_stimulation(in, p)[hind::VA], 0.1, kTol);
 }
 
-// va_swing_reflex: ip_gated scales VA's swing postural reflex by (1 - Y_IP) (held posture, so the
-// reflex alone would run through the burst); the reach set points are not gated.
-TEST(SupportFeedback, IpGatedVaSwingReflexFadesWithTheHipFlexorBurst) {
+// Quiet hindlimb swing laws (no PF or length terms of eqs 12-15) with the swing postural reflex
+// G_swing_L = 10 and set-point shifts for IP and BFP, under the given swing_posture.
+ControllerParams swing_posture_params(SwingPosture posture) {
   ControllerParams p = quiet_params();
   p.G_BFA_Y = p.G_IP_Y = p.G_VA_Y = p.C_VA = p.G_BFP_Y = p.C_BFP = p.G_BFP_FS = 0.0;
   p.G_BFA_LS = p.G_IP_LS = 0.0;
-  p.options.swing_posture = SwingPosture::held;
+  p.options.swing_posture = posture;
   p.G_swing_L = 10.0;
+  p.G_swing_V = 0.0;
+  p.lambda_IP = -0.05;  // IP wants to be 5 % of l_opt shorter per unit Y_IP (hip flexion)
+  p.lambda_BFP = 0.1;
+  return p;
+}
+
+// va_swing_reflex: ip_gated scales VA's swing postural reflex by (1 - Y_IP) (held posture, so the
+// reflex alone would run through the burst); the reach set points are not gated.
+TEST(SupportFeedback, IpGatedVaSwingReflexFadesWithTheHipFlexorBurst) {
+  ControllerParams p = swing_posture_params(SwingPosture::held);
   p.G_swing_V = 1.0;
   HindlimbInputs in = hind_inputs();  // VA: l/l_opt - 1 = 0.02, v/l_opt = 0.1; lambda_VA = 0
   in.Y = {0.75, 0.0};                 // Y_IP = PF_1 = 0.75
@@ -288,12 +298,8 @@ TEST(SupportFeedback, IpGatedVaSwingReflexFadesWithTheHipFlexorBurst) {
 // va_swing_reflex: silent leaves VA without its swing postural reflex until the reach phase,
 // whatever Y does; the reach set point then drives it as under full.
 TEST(SupportFeedback, SilentVaSwingReflexWaitsForTheReach) {
-  ControllerParams p = quiet_params();
-  p.G_BFA_Y = p.G_IP_Y = p.G_VA_Y = p.C_VA = p.G_BFP_Y = p.C_BFP = p.G_BFP_FS = 0.0;
-  p.G_BFA_LS = p.G_IP_LS = 0.0;
-  p.options.swing_posture = SwingPosture::held;
+  ControllerParams p = swing_posture_params(SwingPosture::held);
   p.options.va_swing_reflex = VaSwingReflex::silent;
-  p.G_swing_L = 10.0;
   p.G_swing_V = 1.0;
   p.swing_reach_onset = 0.5;
   p.lambda_reach_VA = 0.0;
@@ -324,20 +330,6 @@ TEST(SupportFeedback, ExcitatoryElbowFlexorDriveOfEq25) {
   EXPECT_NEAR(forelimb_swing_stimulation(in, p)[fore::EF], kMinStimulation, kTol);
   p.options.ef_swing_drive = EfSwingDrive::excitatory;
   EXPECT_NEAR(forelimb_swing_stimulation(in, p)[fore::EF], 0.4, kTol);
-}
-
-// Quiet hindlimb swing laws (no PF or length terms of eqs 12-15) with the swing postural reflex
-// G_swing_L = 10 and set-point shifts for IP and BFP, under the given swing_posture.
-ControllerParams swing_posture_params(SwingPosture posture) {
-  ControllerParams p = quiet_params();
-  p.G_BFA_Y = p.G_IP_Y = p.G_VA_Y = p.C_VA = p.G_BFP_Y = p.C_BFP = p.G_BFP_FS = 0.0;
-  p.G_BFA_LS = p.G_IP_LS = 0.0;
-  p.options.swing_posture = posture;
-  p.G_swing_L = 10.0;
-  p.G_swing_V = 0.0;
-  p.lambda_IP = -0.05;  // IP wants to be 5 % of l_opt shorter per unit Y_IP (hip flexion)
-  p.lambda_BFP = 0.1;
-  return p;
 }
 
 TEST(SupportFeedback, ShiftedSwingPostureMovesTheSetPointWithY) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "engine/reflex/muscle_layout.hpp"
+
 namespace felis::reflex {
 
 SwingGate::SwingGate(const ControllerParams& params, bool early, bool landing, bool forelimb)
@@ -127,7 +129,7 @@ const std::array<bool, 4>& LegSwingGates::update(const std::array<bool, 4>& load
   // trot's pelvis fell 11-20 mm in the first 40-60 ms of each hind swing, both hind feet then
   // carrying 5.5-7 N (docs/model.md, "Hind support at the changeover").
   for (int leg = 0; leg < 4; ++leg) {
-    const bool partner_loaded = !hind_pair_ || leg < 2 || loaded[leg == 2 ? 3 : 2];
+    const bool partner_loaded = !hind_pair_ || is_forelimb(leg) || loaded[neighbour_legs(leg).A];
     stance_law_[leg] =
         gates_[leg].update(loaded[leg], rg_output[leg], t, load[leg], partner_loaded);
   }
