@@ -156,6 +156,8 @@ parameters:
   swing_min_airborne: {value: 0.0}  # s; with options.swing_end: burst, a foot that lifted off late in the burst keeps its swing law until it lands or has been this long in the air (0 = off)
   swing_landing_timeout_H: {value: 0.1}  # s; with options.swing_landing, a landing hind foot that has not touched down this long after its burst ended gets the stance law (0 = it does not land)
   swing_landing_timeout_F: {value: 0.1}  # s; the same for a landing forefoot
+  pf_stance_drive_H: {value: 1.0}  # share of the RG burst a hind leg's PF neurons see before its swing law starts (1 = all, as printed; 0 = as pf_onset: swing_law)
+  pf_stance_drive_F: {value: 1.0}  # the same for a forelimb
 
   # --- Sensing (not in the paper) ---
   stance_F_on: {value: 0.05}    # stance when the foot force exceeds 5 % of body weight

@@ -175,6 +175,10 @@ void validate(const ControllerParams& params) {
   if (!(params.swing_landing_timeout_H >= 0.0) || !(params.swing_landing_timeout_F >= 0.0)) {
     throw std::invalid_argument("swing_landing_timeout_H and _F must not be negative");
   }
+  for (double share : {params.pf_stance_drive_H, params.pf_stance_drive_F}) {
+    if (!(share >= 0.0 && share <= 1.0))
+      throw std::invalid_argument("pf_stance_drive_H and _F must be in [0, 1] (1 = all)");
+  }
   if (!(params.swing_reach_onset >= 0.0 && params.swing_reach_onset <= 1.0)) {
     throw std::invalid_argument("swing_reach_onset must be in [0, 1] (1 = no reach)");
   }

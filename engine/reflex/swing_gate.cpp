@@ -143,12 +143,16 @@ std::array<bool, 4> LegSwingGates::landing() const {
 }
 
 std::array<double, 4> pattern_formation_drive(const std::array<double, 4>& rg_output,
-                                              const std::array<bool, 4>& stance_law,
-                                              PfOnset onset) {
+                                              const std::array<bool, 4>& stance_law, PfOnset onset,
+                                              double fore_share, double hind_share) {
   std::array<double, 4> drive = rg_output;
-  if (onset == PfOnset::swing_law)
-    for (int leg = 0; leg < 4; ++leg)
-      if (stance_law[leg]) drive[leg] = std::min(drive[leg], 0.0);
+  for (int leg = 0; leg < 4; ++leg) {
+    if (!stance_law[leg] || drive[leg] <= 0.0) continue;
+    if (onset == PfOnset::swing_law)
+      drive[leg] = 0.0;
+    else
+      drive[leg] *= is_forelimb(leg) ? fore_share : hind_share;
+  }
   return drive;
 }
 

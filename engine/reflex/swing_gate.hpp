@@ -87,8 +87,12 @@ class SwingGate {
 // What each leg's pattern-formation neurons see as their RG input (options.pf_onset): the RG
 // output itself (rg), or, with swing_law, the output only while the leg runs its swing law and at
 // most 0 otherwise (a silent PF layer: eq 4's input stays below threshold and no burst begins).
+// With rg, fore_share and hind_share (pf_stance_drive_F, _H) scale a positive output that reaches
+// a leg still in its stance law: 1 = all of it (eqs 1-7 as printed), 0 = none (as swing_law), so
+// a search can move from the one onset to the other continuously.
 std::array<double, 4> pattern_formation_drive(const std::array<double, 4>& rg_output,
-                                              const std::array<bool, 4>& stance_law, PfOnset onset);
+                                              const std::array<bool, 4>& stance_law, PfOnset onset,
+                                              double fore_share = 1.0, double hind_share = 1.0);
 
 // One gate per leg (LF, RF, LH, RH).
 class LegSwingGates {

@@ -267,6 +267,24 @@ TEST(PatternFormationDrive, SwingLawOnsetSilencesTheLegsStillInTheirStanceLaw) {
   EXPECT_EQ(gated[3], 0.0);
 }
 
+TEST(PatternFormationDrive, StanceSharesScaleTheBurstOfALegStillInItsStanceLaw) {
+  const std::array<double, 4> rg{0.4, 0.4, 0.5, 0.5};
+  const std::array<bool, 4> stance{true, false, true, false};  // LF and LH wait; RF and RH swing
+  // Shares of 1 are the printed drive; shares of 0 are swing_law's silence.
+  EXPECT_EQ(pattern_formation_drive(rg, stance, PfOnset::rg, 1.0, 1.0), rg);
+  EXPECT_EQ(pattern_formation_drive(rg, stance, PfOnset::rg, 0.0, 0.0),
+            pattern_formation_drive(rg, stance, PfOnset::swing_law));
+  const auto scaled = pattern_formation_drive(rg, stance, PfOnset::rg, 0.25, 0.5);
+  EXPECT_DOUBLE_EQ(scaled[0], 0.1);   // forelimb in its stance law: 0.25 x 0.4
+  EXPECT_DOUBLE_EQ(scaled[1], 0.4);   // swing law: the RG output whatever the share
+  EXPECT_DOUBLE_EQ(scaled[2], 0.25);  // hind leg in its stance law: 0.5 x 0.5
+  EXPECT_DOUBLE_EQ(scaled[3], 0.5);
+  // The extensor phase (output below 0) is never scaled.
+  const auto extensor =
+      pattern_formation_drive({-0.3, -0.3, -0.3, -0.3}, stance, PfOnset::rg, 0, 0);
+  for (double d : extensor) EXPECT_EQ(d, -0.3);
+}
+
 }  // namespace
 }  // namespace felis::reflex
 

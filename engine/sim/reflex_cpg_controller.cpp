@@ -53,8 +53,9 @@ void ReflexCpgController::compute_stimulations(const body::Sensors& sensors, dou
   std::array<double, 4> load{};  // [body weight], for swing_onset_gate = unload
   for (int leg = 0; leg < 4; ++leg) load[leg] = sensors.foot_force[leg] / spec_.body_weight;
   inputs_.stance = swing_gates_.update(stance, rhythm_.outputs(), sensors.time, load);
-  pattern_.step(dt, reflex::pattern_formation_drive(rhythm_.outputs(), inputs_.stance,
-                                                    spec_.reflex.options.pf_onset));
+  pattern_.step(dt, reflex::pattern_formation_drive(
+                        rhythm_.outputs(), inputs_.stance, spec_.reflex.options.pf_onset,
+                        spec_.reflex.pf_stance_drive_F, spec_.reflex.pf_stance_drive_H));
   inputs_.stance_progress = phase_clock_.update(sensors.time, rhythm_.outputs(), inputs_.stance);
   inputs_.swing_progress = phase_clock_.swing_progress();
   inputs_.landing = swing_gates_.landing();
