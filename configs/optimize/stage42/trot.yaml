@@ -1,0 +1,2 @@
+# Stage 42: stage 38's trot (its CPG input, configs/models/cat_walking_ef2.yaml, 20 solver iterations).
+base: ../../../results/optimization/walk_stage38/best_scenarios/trot.yaml
