@@ -1,8 +1,8 @@
 # The paper's trot: the muscle-reflex controller with the CPG input of this pattern.
 # walk.yaml, slow.yaml and trot.yaml name the same model and parameter file and differ only in
 # controller.cpg (the "stimulation signal to the CPG": coupling pattern, period, drive, stance fraction). The model
-# and parameters are issue 17's stage 38 (docs/results.md); the CPG inputs are that search's:
-#   felis optimize configs/optimize/walk_stage38.yaml
+# and parameters are issue 17's stage 42 (docs/results.md); the CPG inputs are that search's:
+#   felis optimize configs/optimize/walk_stage42.yaml
 name: trot
 model: models/cat_walking_ef2.yaml
 duration: 5.0        # s
@@ -20,11 +20,11 @@ controller:
   params: params/optimized.yaml
   cpg:
     gait: trot        # inter-leg coupling pattern
-    period: 0.48907729555636403 # s, RG cycle period (walk_stage38's, docs/results.md)
-    drive: 1.0698478392620039 # tonic drive c of the RG neurons (walk_stage38's)
+    period: 0.47262189947265654 # s, RG cycle period (walk_stage42's, docs/results.md)
+    drive: 1.0806969248537939 # tonic drive c of the RG neurons (walk_stage42's)
     coupling_gain: 0.2
     feedback_gain: 0.0 # foot-contact entrainment of the RG (0 = off)
-    stance_fraction: 0.5023910129312604 # RG extensor-phase fraction (walk_stage38's)
+    stance_fraction: 0.49543854240999535 # RG extensor-phase fraction (walk_stage42's)
 output:
   timeseries: true
   summary: true
