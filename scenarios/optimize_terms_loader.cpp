@@ -52,6 +52,8 @@ MeasureDefaults defaults_of(GaitMeasure measure) {
       return {true, 0.95, 1.0, 10.0};
     case GaitMeasure::short_liftoffs:
       return {true, 0.0, 0.0, 1.0};
+    case GaitMeasure::swing_duration:
+      return {false, 0.0, 0.0, 100.0};
     case GaitMeasure::speed_order:
       return {true, -kInf, 0.0, 200.0};
   }

@@ -17,6 +17,7 @@ GaitReading gait_reading(const Summary& s) {
   r.forward_fraction = s.forward_window_fraction;
   r.duty_factor = s.gait.duty_factor;
   r.foot_clearance = s.foot_clearance;
+  r.swing_duration = s.swing_duration;
   for (std::size_t leg = 0; leg < 4; ++leg)
     r.short_liftoffs[leg] = static_cast<double>(s.short_liftoffs[leg]);
   return r;

@@ -32,6 +32,8 @@ const char* gait_measure_name(GaitMeasure measure) {
       return "forward_fraction";
     case GaitMeasure::short_liftoffs:
       return "short_liftoffs";
+    case GaitMeasure::swing_duration:
+      return "swing_duration";
     case GaitMeasure::speed_order:
       return "speed_order";
   }
@@ -46,13 +48,13 @@ const std::vector<GaitMeasure>& all_gait_measures() {
       GaitMeasure::foot_clearance,    GaitMeasure::cost_of_transport,
       GaitMeasure::speed_fluctuation, GaitMeasure::pitch_fluctuation,
       GaitMeasure::forward_fraction,  GaitMeasure::short_liftoffs,
-      GaitMeasure::speed_order};
+      GaitMeasure::swing_duration,    GaitMeasure::speed_order};
   return measures;
 }
 
 bool is_per_leg(GaitMeasure measure) {
   return measure == GaitMeasure::duty_factor || measure == GaitMeasure::foot_clearance ||
-         measure == GaitMeasure::short_liftoffs;
+         measure == GaitMeasure::short_liftoffs || measure == GaitMeasure::swing_duration;
 }
 
 double band_distance(double value, double lower, double upper) {
@@ -97,6 +99,8 @@ const std::array<double, 4>& leg_values(GaitMeasure measure, const GaitReading& 
       return r.foot_clearance;
     case GaitMeasure::short_liftoffs:
       return r.short_liftoffs;
+    case GaitMeasure::swing_duration:
+      return r.swing_duration;
     default:
       throw std::logic_error("leg_values of a scalar measure");
   }

@@ -28,6 +28,7 @@ struct GaitReading {
   std::array<double, 4> duty_factor{};     ///< per leg LF RF LH RH
   std::array<double, 4> foot_clearance{};  ///< m, per leg, mean swing clearance
   std::array<double, 4> short_liftoffs{};  ///< per leg, lift-offs shorter than min_swing
+  std::array<double, 4> swing_duration{};  ///< s, per leg, mean swing of at least min_swing
 };
 
 /// The reading of an episode's summary.
@@ -47,6 +48,7 @@ enum class GaitMeasure {
   pitch_fluctuation,  ///< rad; band [0, 0]: minimised
   forward_fraction,   ///< band [0.95, 1] by default ("no rocking")
   short_liftoffs,     ///< count per leg; band [0, 0]
+  swing_duration,     ///< s, per leg (0 for a leg without a swing of min_swing)
   speed_order,        ///< across scenarios: factor x v(slower) - v(faster), m/s; band (-inf, 0]
 };
 

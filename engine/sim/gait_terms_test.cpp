@@ -15,6 +15,7 @@ GaitReading walking(double speed) {
   r.steady_speed = speed;
   r.duty_factor = {0.6, 0.65, 0.7, 0.62};
   r.foot_clearance = {0.02, 0.018, 0.01, 0.025};
+  r.swing_duration = {0.19, 0.18, 0.09, 0.0};  // RH made no swing of min_swing
   return r;
 }
 
@@ -60,6 +61,11 @@ TEST(GaitTermCost, PerLegMeasuresCostTheirWorstLeg) {
   // RH 0.02 over; LH is the worst: 0.1.
   EXPECT_EQ(gait_term_cost(term(GaitMeasure::duty_factor, 0.55, 0.8), readings), 0.0);
   EXPECT_NEAR(gait_term_cost(term(GaitMeasure::duty_factor, 0.3, 0.6), readings), 0.1, 1e-12);
+  // Swings 0.19, 0.18, 0.09 and 0 s (RH without a swing) against >= 0.15 s: RH is the worst,
+  // 0.15 s short; at 100 per s that costs 15.
+  const GaitTerm swing = term(GaitMeasure::swing_duration, 0.15, kInf, 100.0);
+  EXPECT_EQ(gait_term_value(swing, readings, 0), 0.0);
+  EXPECT_NEAR(gait_term_cost(swing, readings), 15.0, 1e-12);
 }
 
 TEST(GaitTermCost, SpeedOrderCostsTheShortfallOfTheFasterGait) {
