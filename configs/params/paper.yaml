@@ -158,6 +158,7 @@ parameters:
   swing_landing_timeout_F: {value: 0.1}  # s; the same for a landing forefoot
   pf_stance_drive_H: {value: 1.0}  # share of the RG burst a hind leg's PF neurons see before its swing law starts (1 = all, as printed; 0 = as pf_onset: swing_law)
   pf_stance_drive_F: {value: 1.0}  # the same for a forelimb
+  G_RG_BFP: {value: 0.0}        # BFP swing drive + G max(0, rg_output) until swing_reach_onset (0 = printed)
 
   # --- Sensing (not in the paper) ---
   stance_F_on: {value: 0.05}    # stance when the foot force exceeds 5 % of body weight

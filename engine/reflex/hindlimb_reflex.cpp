@@ -101,6 +101,8 @@ std::array<double, 4> hindlimb_swing_stimulation(const HindlimbInputs& in,
   const std::array<double, 4> reach{p.lambda_reach_IP, p.lambda_reach_BFA, p.lambda_reach_BFP,
                                     p.lambda_reach_VA};
   const bool reaching = in.landing || in_swing_reach(in.swing_progress, p);
+  // RG flexor drive of the knee flexor through the flexion (ours, G_RG_BFP = 0 as printed).
+  if (!reaching) s[hind::BFP] += p.G_RG_BFP * in.rg_flexor;
   const double va_gate = va_swing_reflex_gate(p.options.va_swing_reflex, Y_IP);
   for (int m = 0; m < 4; ++m) {
     s[m] += reaching

@@ -21,6 +21,7 @@ struct HindlimbInputs {
   std::array<double, 4> fibre_velocity{};   // [m/s] v_CE, + lengthening (support feedback)
   std::array<double, 2> Y{};                // [0, 1] this leg's PF_1, PF_2 outputs
   double rg_extensor = 0.0;      // [-] max(0, -rg_output): the RG in its extensor phase (G_RG_VA)
+  double rg_flexor = 0.0;        // [-] max(0, rg_output): the RG in its flexor phase (G_RG_BFP)
   double stance_progress = 0.5;  // [0, 1] through the RG extensor phase (stance sweep)
   double swing_progress = 0.0;   // [0, 1] through the RG flexor phase (swing reach)
   bool landing = false;          // the swing law outlasts its burst (swing_landing): reach

@@ -122,6 +122,7 @@ std::array<double, kNumMuscles> ReflexController::step(const ReflexInputs& input
     } else {
       HindlimbInputs in;
       fill_limb_inputs(in, leg, force, length, own_force, velocity, inputs);
+      in.rg_flexor = std::max(0.0, inputs.rg_output[leg]);
       const auto s = inputs.stance[leg] ? hindlimb_stance_stimulation(in, params_)
                                         : hindlimb_swing_stimulation(in, params_);
       for (int m = 0; m < kHindlimbMuscles; ++m) stimulation[first + m] = s[m];

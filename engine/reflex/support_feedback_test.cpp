@@ -470,5 +470,42 @@ TEST(SupportFeedback, RgExtensorDriveAddsInTheExtensorPhaseOnly) {
               kTol);
 }
 
+// The RG flexor drive of BFP: in a hind leg's swing law only, the flexor phase (rg_output > 0)
+// adds G_RG_BFP x rg_output to BFP until the reach (swing_reach_onset) or a landing.
+TEST(SupportFeedback, RgFlexorDriveOfTheKneeFlexorUntilTheReach) {
+  ControllerParams p = swing_posture_params(SwingPosture::held);
+  p.G_swing_L = 0.0;  // no swing postural reflex: only S0 = 0.1 is left in the swing laws
+  p.G_RG_BFP = 0.8;
+  p.swing_reach_onset = 0.6;
+  ReflexInputs in = standing_inputs(100.0);
+  in.stance = {false, false, false, false};
+  in.rg_output = {0.5, 0.5, 0.5, -0.2};  // LF, RF flexor; LH flexor; RH extensor
+  in.swing_progress = {0.3, 0.3, 0.3, 0.3};
+  const auto s = ReflexController(p, 40.0, 0.001).step(in);
+  // LH BFP: 0.1 + 0.8 * 0.5 = 0.5; RH (extensor phase) 0.1; LH's other muscles and the forelimbs
+  // (their printed swing laws) untouched.
+  EXPECT_NEAR(s[flat_muscle_index(kLH, hind::BFP)], 0.5, kTol);
+  EXPECT_NEAR(s[flat_muscle_index(kRH, hind::BFP)], 0.1, kTol);
+  for (int m : {hind::IP, hind::BFA, hind::VA})
+    EXPECT_NEAR(s[flat_muscle_index(kLH, m)], 0.1, kTol) << m;
+  ControllerParams no_drive = p;
+  no_drive.G_RG_BFP = 0.0;
+  const auto s0 = ReflexController(no_drive, 40.0, 0.001).step(in);
+  for (int m = 0; m < kForelimbMuscles; ++m)
+    EXPECT_EQ(s[flat_muscle_index(kLF, m)], s0[flat_muscle_index(kLF, m)]) << m;
+  // Past the reach onset, or landing, or in the stance law: no drive.
+  in.swing_progress = {0.7, 0.7, 0.7, 0.7};
+  EXPECT_NEAR(ReflexController(p, 40.0, 0.001).step(in)[flat_muscle_index(kLH, hind::BFP)], 0.1,
+              kTol);
+  in.swing_progress = {0.3, 0.3, 0.3, 0.3};
+  in.landing = {false, false, true, false};
+  EXPECT_NEAR(ReflexController(p, 40.0, 0.001).step(in)[flat_muscle_index(kLH, hind::BFP)], 0.1,
+              kTol);
+  in.landing = {};
+  in.stance = {true, true, true, true};
+  EXPECT_NEAR(ReflexController(p, 40.0, 0.001).step(in)[flat_muscle_index(kLH, hind::BFP)], 0.1,
+              kTol);
+}
+
 }  // namespace
 }  // namespace felis::reflex
