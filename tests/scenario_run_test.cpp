@@ -162,10 +162,13 @@ TEST(Scenario, EachGaitSurvivesFourOfFiveStartConditions) {
 // The contact solver of the gait files is converged (docs/performance.md, "Solver iterations"):
 // the trot run with 4 x the file's solver iterations gives the same gait. The gait is chaotic, so
 // single runs are not compared: each setting runs from four drop heights, and the medians over
-// them must agree: the hind feet's clearance within 2 mm, every leg's duty factor within 0.03, the
-// steady speed within 3 %. At 10 iterations the trot of 2026-12-21 (stage 30) lifted its hind
-// feet 10.2-10.6 mm against 4.8-5.0 mm at 40 or 80, the error this catches; 20 against 80 the
-// medians differ by under 1 mm, 0.01 and 1 %.
+// them must agree: the hind feet's clearance (the mean of the two) within 2 mm, every leg's duty
+// factor within 0.03, the steady speed within 3 %. At 10 iterations the trot of 2026-12-21 (stage
+// 30) lifted its hind feet 10.2-10.6 mm against 4.8-5.0 mm at 40 or 80, the error this catches;
+// 20 against 80 the medians differ by under 1 mm, 0.01 and 1 %. The pair's mean, not each foot:
+// in stage 47's trot one hind foot clears 76-77 mm and the other 78-79, and which one is set by
+// the start (at 80 iterations the higher is LH from the 2 mm drop, RH from the others), so each
+// foot's median moves by 2 mm between settings while the pair's moves by 0.5.
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
@@ -175,12 +178,13 @@ double median(std::vector<double> v) {
 struct TrotMedians {
   double speed = 0.0;
   std::array<double, 4> duty{};
-  std::array<double, 4> clearance{};
+  double hind_clearance = 0.0;  // median over the starts of the two hind feet's mean
 };
 
 TrotMedians trot_medians(const std::vector<std::string>& extra) {
   std::vector<double> speed;
-  std::array<std::vector<double>, 4> duty, clearance;
+  std::vector<double> hind_clearance;
+  std::array<std::vector<double>, 4> duty;
   for (const char* drop : {"0.002", "0.005", "0.010", "0.015"}) {
     std::vector<std::string> overrides{"duration=20", "measure_from=2",
                                        std::string("start.drop_height=") + drop};
@@ -188,17 +192,13 @@ TrotMedians trot_medians(const std::vector<std::string>& extra) {
     const sim::Summary s = run("trot.yaml", overrides).summary;
     EXPECT_FALSE(s.fell) << "drop " << drop << ": " << s.fall_reason << " at " << s.t_stop;
     speed.push_back(s.steady_speed);
-    for (int leg = 0; leg < 4; ++leg) {
-      duty[leg].push_back(s.gait.duty_factor[leg]);
-      clearance[leg].push_back(s.foot_clearance[leg]);
-    }
+    for (int leg = 0; leg < 4; ++leg) duty[leg].push_back(s.gait.duty_factor[leg]);
+    hind_clearance.push_back(0.5 * (s.foot_clearance[body::LH] + s.foot_clearance[body::RH]));
   }
   TrotMedians m;
   m.speed = median(speed);
-  for (int leg = 0; leg < 4; ++leg) {
-    m.duty[leg] = median(duty[leg]);
-    m.clearance[leg] = median(clearance[leg]);
-  }
+  for (int leg = 0; leg < 4; ++leg) m.duty[leg] = median(duty[leg]);
+  m.hind_clearance = median(hind_clearance);
   return m;
 }
 
@@ -213,9 +213,7 @@ TEST(Scenario, TheTrotsContactSolverIsConverged) {
   EXPECT_NEAR(file.speed, converged.speed, 0.03 * converged.speed) << which;
   for (int leg = 0; leg < 4; ++leg)
     EXPECT_NEAR(file.duty[leg], converged.duty[leg], 0.03) << which << ", " << body::kLegNames[leg];
-  for (int leg : {body::LH, body::RH})
-    EXPECT_NEAR(file.clearance[leg], converged.clearance[leg], 0.002)
-        << which << ", " << body::kLegNames[leg];
+  EXPECT_NEAR(file.hind_clearance, converged.hind_clearance, 0.002) << which << ", hind feet";
 }
 
 }  // namespace
