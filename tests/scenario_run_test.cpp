@@ -169,6 +169,11 @@ TEST(Scenario, EachGaitSurvivesFourOfFiveStartConditions) {
 // in stage 47's trot one hind foot clears 76-77 mm and the other 78-79, and which one is set by
 // the start (at 80 iterations the higher is LH from the 2 mm drop, RH from the others), so each
 // foot's median moves by 2 mm between settings while the pair's moves by 0.5.
+// A start that falls at one setting and not at the other fails the test: the solver decided the
+// fall. A start that falls at both is a fact about that start, not about the solver (stage 49's
+// trot falls from the 2 mm drop at 1.75 s with 20 and with 80 iterations, and survives 1, 3, 4,
+// 5, 7, 10, 15 and 20 mm; EachGaitSurvivesFourOfFiveStartConditions is the robustness test):
+// it is left out of both medians, and at least 3 of the 4 starts must walk at both settings.
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
@@ -181,16 +186,11 @@ struct TrotMedians {
   double hind_clearance = 0.0;  // median over the starts of the two hind feet's mean
 };
 
-TrotMedians trot_medians(const std::vector<std::string>& extra) {
+TrotMedians trot_medians(const std::vector<sim::Summary>& runs) {
   std::vector<double> speed;
   std::vector<double> hind_clearance;
   std::array<std::vector<double>, 4> duty;
-  for (const char* drop : {"0.002", "0.005", "0.010", "0.015"}) {
-    std::vector<std::string> overrides{"duration=20", "measure_from=2",
-                                       std::string("start.drop_height=") + drop};
-    overrides.insert(overrides.end(), extra.begin(), extra.end());
-    const sim::Summary s = run("trot.yaml", overrides).summary;
-    EXPECT_FALSE(s.fell) << "drop " << drop << ": " << s.fall_reason << " at " << s.t_stop;
+  for (const sim::Summary& s : runs) {
     speed.push_back(s.steady_speed);
     for (int leg = 0; leg < 4; ++leg) duty[leg].push_back(s.gait.duty_factor[leg]);
     hind_clearance.push_back(0.5 * (s.foot_clearance[body::LH] + s.foot_clearance[body::RH]));
@@ -205,9 +205,33 @@ TrotMedians trot_medians(const std::vector<std::string>& extra) {
 TEST(Scenario, TheTrotsContactSolverIsConverged) {
   const int iterations =
       scenarios::load_scenario(kConfigs / "trot.yaml").episode.world.solver_iterations;
-  const TrotMedians file = trot_medians({});
-  const TrotMedians converged =
-      trot_medians({"physics.solver_iterations=" + std::to_string(4 * iterations)});
+  const std::string more = "physics.solver_iterations=" + std::to_string(4 * iterations);
+  std::vector<sim::Summary> file_runs, converged_runs;
+  std::string fell_from;
+  for (const char* drop : {"0.002", "0.005", "0.010", "0.015"}) {
+    const std::vector<std::string> start{"duration=20", "measure_from=2",
+                                         std::string("start.drop_height=") + drop};
+    std::vector<std::string> with_more = start;
+    with_more.push_back(more);
+    const sim::Summary file = run("trot.yaml", start).summary;
+    const sim::Summary converged = run("trot.yaml", with_more).summary;
+    EXPECT_EQ(file.fell, converged.fell)
+        << "drop " << drop << ": the solver decides the fall (" << iterations << " iterations: "
+        << (file.fell ? file.fall_reason + " at " + std::to_string(file.t_stop) : "walks") << "; "
+        << 4 * iterations << ": "
+        << (converged.fell ? converged.fall_reason + " at " + std::to_string(converged.t_stop)
+                           : "walks")
+        << ")";
+    if (file.fell || converged.fell) {
+      fell_from += std::string(" ") + drop;
+      continue;
+    }
+    file_runs.push_back(file);
+    converged_runs.push_back(converged);
+  }
+  ASSERT_GE(file_runs.size(), 3u) << "the trot falls from the drops" << fell_from;
+  const TrotMedians file = trot_medians(file_runs);
+  const TrotMedians converged = trot_medians(converged_runs);
   const std::string which =
       std::to_string(iterations) + " against " + std::to_string(4 * iterations) + " iterations";
   EXPECT_NEAR(file.speed, converged.speed, 0.03 * converged.speed) << which;
