@@ -150,7 +150,7 @@ fs::path gait_config(const fs::path& folder, const std::string& extra) {
 TEST(OptimizeCommand, AFreeScenarioKeyReachesTheEpisode) {
   const fs::path folder = folder_for("free_key");
   const OptimizeSpec spec =
-      load_optimize_spec(gait_config(folder, "free: {walk.controller.cpg.period: [0.8, 1.3]}\n"));
+      load_optimize_spec(gait_config(folder, "free: {walk.controller.cpg.period: [0.6, 1.3]}\n"));
   std::vector<double> x;
   for (const auto& p : spec.free_parameters) x.push_back(p.value);
   x.back() = 0.9;  // the walk's period
@@ -169,7 +169,7 @@ TEST(OptimizeCommand, AFreeScenarioKeyReachesTheEpisode) {
 
 TEST(OptimizeCommand, CmaesGaitRunIsTheSameOnOneAndTwoThreadsAndWritesTheAnswer) {
   const fs::path folder = folder_for("gait_threads");
-  const fs::path config = gait_config(folder, "free: {walk.controller.cpg.period: [0.8, 1.3]}\n");
+  const fs::path config = gait_config(folder, "free: {walk.controller.cpg.period: [0.6, 1.3]}\n");
   run_with_threads(config, folder / "one", 1);
   const OptimizeCommandResult two = run_with_threads(config, folder / "two", 2);
   for (const char* file : {"best.yaml", "pareto.csv", "progress.csv", "generations/gen_0002.csv",
@@ -208,7 +208,7 @@ TEST(OptimizeCommand, BestScenariosFindTheModelOfABaseFile) {
                            "generations: 1\nseed: 3\nduration: 0.3\ncmaes: {sigma0: 0.02}\n"
                            "scenarios: [gaits/walk.yaml]\nparameters: "
                         << (kConfigs / "params" / "optimized.yaml").string()
-                        << "\nfree: {walk.controller.cpg.period: [0.8, 1.3]}\n"
+                        << "\nfree: {walk.controller.cpg.period: [0.6, 1.3]}\n"
                            "terms:\n  - {measure: survival}\n";
   run_with_threads(config, folder / "out", 1);
   const ScenarioSpec walk = load_scenario(folder / "out" / "best_scenarios" / "walk.yaml");

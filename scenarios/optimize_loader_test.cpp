@@ -169,7 +169,7 @@ TEST(LoadOptimizeSpec, ReadsACmaesGaitSearch) {
       "gait.yaml", gait_file("cmaes: {sigma0: 0.05, restarts: ipop, max_restarts: 3}\n"
                              "variants: [{start.drop_height: 0.005}, {terrain.friction: 0.7}]\n"
                              "variant_aggregate: mean\n"
-                             "free: {walk.controller.cpg.period: [0.8, 1.3]}\n" +
+                             "free: {walk.controller.cpg.period: [0.6, 1.3]}\n" +
                              kTerms));
   const OptimizeSpec spec = load_optimize_spec(file);
   EXPECT_EQ(spec.algorithm, SearchAlgorithm::cmaes);
@@ -196,7 +196,7 @@ TEST(LoadOptimizeSpec, ReadsACmaesGaitSearch) {
   ASSERT_EQ(spec.free_keys.size(), 1u);
   const optimize::FreeParameter& period = spec.free_parameters.back();
   EXPECT_EQ(period.name, "walk.controller.cpg.period");
-  EXPECT_DOUBLE_EQ(period.lower, 0.8);
+  EXPECT_DOUBLE_EQ(period.lower, 0.6);
   EXPECT_DOUBLE_EQ(period.upper, 1.3);
   EXPECT_DOUBLE_EQ(period.value, spec.scenarios[0].controller.cpg.period);
   EXPECT_EQ(spec.instances->dimension(), spec.free_parameters.size());
@@ -211,7 +211,7 @@ TEST(LoadOptimizeSpec, AFreeKeyStartsAtTheValueOfTheScenariosBaseFile) {
                                           "\ncontroller:\n  cpg:\n    period: 0.9\n");
   const fs::path file = write_config(
       "based.yaml", one_scenario_search("based", scenario,
-                                        "free:\n  walk.controller.cpg.period: [0.8, 1.3]\n"
+                                        "free:\n  walk.controller.cpg.period: [0.6, 1.3]\n"
                                         "  walk.controller.cpg.drive: [0.7, 1.6]\n"
                                         "  walk.controller.cpg.stance_fraction: [0.45, 0.65]\n"));
   const OptimizeSpec spec = load_optimize_spec(file);
@@ -273,7 +273,7 @@ TEST(LoadOptimizeSpec, ScenarioFilesEditedDuringTheSearchChangeNothing) {
                                                              "terrain: {friction: 0.8}\n");
   const fs::path file = write_config(
       "edited.yaml",
-      one_scenario_search("edited", walk, "free: {walk.controller.cpg.period: [0.8, 1.3]}\n"));
+      one_scenario_search("edited", walk, "free: {walk.controller.cpg.period: [0.6, 1.3]}\n"));
   const OptimizeSpec spec = load_optimize_spec(file);
   std::vector<double> x;
   for (const auto& p : spec.free_parameters) x.push_back(p.value);
