@@ -1,8 +1,8 @@
 # The paper's lateral-sequence walk: the muscle-reflex controller with the CPG input of this pattern.
 # walk.yaml, slow.yaml and trot.yaml name the same model and parameter file and differ only in
 # controller.cpg (the "stimulation signal to the CPG": coupling pattern, period, drive, stance fraction). The model
-# and parameters are issue 17's stage 42 (docs/results.md); the CPG inputs are that search's:
-#   felis optimize configs/optimize/walk_stage42.yaml
+# and parameters are issue 17's stage 49 (docs/results.md); the CPG inputs are that search's:
+#   felis optimize configs/optimize/walk_stage49.yaml
 name: walk
 model: models/cat_walking_ef2.yaml
 duration: 5.0        # s
@@ -20,11 +20,11 @@ controller:
   params: params/optimized.yaml
   cpg:
     gait: walk        # inter-leg coupling pattern
-    period: 0.8029380998318759 # s, RG cycle period (walk_stage42's, docs/results.md)
-    drive: 0.9032049913352511 # tonic drive c of the RG neurons (walk_stage42's)
+    period: 0.7401306274237603 # s, RG cycle period (walk_stage49's, docs/results.md)
+    drive: 0.8409044006356045 # tonic drive c of the RG neurons (walk_stage49's)
     coupling_gain: 0.2
     feedback_gain: 0.0 # foot-contact entrainment of the RG (0 = off)
-    stance_fraction: 0.5500089294547519 # RG extensor-phase fraction (walk_stage42's)
+    stance_fraction: 0.567297584144699 # RG extensor-phase fraction (walk_stage49's)
 output:
   timeseries: true
   summary: true

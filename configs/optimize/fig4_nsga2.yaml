@@ -1,9 +1,9 @@
 # Issue 17, Fig. 4: NSGA-II on the paper's two objectives (eqs 28-33: F1, F2; aggregate sum over
-# walk, slow and trot), started around the shipped set (stage 42's answer, whose file carries the
-# search space's ranges) with a spread of 2 % of each range, on stage 42's CPG inputs. The paper's
+# walk, slow and trot), started around the shipped set (stage 49's answer, whose file carries the
+# search space's ranges) with a spread of 2 % of each range, on stage 49's CPG inputs. The paper's
 # operators (crossover and mutation probability 0.3); 5 s episodes. Three readings of eqs 28-31
 # that the scenario's `fitness:` offers (docs/model.md, Fitness), set in configs/optimize/fig4/
-# (stage 42's scenarios as their base). Around stage 5's set, without them the compromise fell in
+# (stage 49's scenarios as their base). Around stage 5's set, without them the compromise fell in
 # all three patterns within 4.2 s; with the first two only, its slow walk stood still:
 #  - a fall costs 2e4 per second lost (fall_gain; printed 20: a fall at 2 s cost 60, while the
 #    distance penalty is 2e4 per metre short);
@@ -36,6 +36,6 @@ scenarios:
   - fig4/walk.yaml
   - fig4/slow.yaml
   - fig4/trot.yaml
-parameters: ../../results/optimization/walk_stage42/best.yaml
+parameters: ../../results/optimization/walk_stage49/best.yaml
 compromise:
   min_steady_speed: 0.15

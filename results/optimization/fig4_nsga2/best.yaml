@@ -4,7 +4,7 @@
 # the front member closest to the ideal point once the objectives are normalised to [0, 1]
 # over the front's members that reach a steady speed of 0.15 m/s in every scenario
 # (compromise.min_steady_speed; the whole front if none does).
-# F1 = 50520.732148093215, F2 = 3513.9727219944452, walk.steady_speed = 0.32891583662953644, slow.steady_speed = 0.24953885900441566, trot.steady_speed = 0.42033143939058465
+# F1 = 49918.42813300187, F2 = 3342.4387157876354, walk.steady_speed = 0.31764168005240206, slow.steady_speed = 0.28516890384329974, trot.steady_speed = 0.484949520216395
 # Generation 64, seed 4, population 32.
 # Wall time and machine: run.yaml in the run's output folder (results/optimization/fig4_nsga2/ by default).
 parameters:
@@ -17,42 +17,42 @@ parameters:
   psi_1_F: {value: 25.491665919467707, paper: 1.32}
   psi_2_F: {value: 50.283971741080094, paper: 32.12}
   G_BFA_F: {value: 1.6065481896902125, paper: 3.455}
-  G_IP_F: {value: 1.3405861163456678, range: [0, 4]}
+  G_IP_F: {value: 0.8948062377592116, range: [0, 4]}
   G_BFA_L: {value: 896.4742436498977, paper: 1080}
-  G_IP_L: {value: 772.8183608739948, range: [0, 1100]}
+  G_IP_L: {value: 711.4090873723311, range: [0, 1100]}
   l_off_BFA: {value: 0.000322494989566759, paper: 0.000247}
   l_off_IP: {value: 0.000247}
   G_BFP_F: {value: 1.3044689422581623, paper: 3.51}
-  G_VA_F: {value: 0.7800355909562023, range: [0, 3]}
+  G_VA_F: {value: 0.6503166221832563, range: [0, 3]}
   C_BFP_s: {value: 0.1170039481744776, paper: 0.9846}
   G_BFA_Y: {value: 0.5018601569615706}
   G_IP_Y: {value: 0.16319322388548954}
   G_BFA_LS: {value: 205.79415634202212, paper: 238.2}
-  G_IP_LS: {value: 143.66130843006354, range: [0, 400]}
-  G_VA_Y: {value: 0.38359199556981727, range: [0.1, 1], paper: 0.836}
+  G_IP_LS: {value: 145.41426050907768, range: [0, 400]}
+  G_VA_Y: {value: 0.37843820600738437, range: [0.1, 1], paper: 0.836}
   C_VA: {value: 0, paper: 0.161}
-  G_BFP_Y: {value: 0.9098938977165018, range: [0.1, 3], paper: 0.242}
+  G_BFP_Y: {value: 0.9150395633851295, range: [0.1, 3], paper: 0.242}
   C_BFP: {value: 0.017536970742921473, paper: 0.199}
   G_BFP_FS: {value: 0.13358710321782813, paper: 0.379}
   G_SF_F: {value: 6.0584354052575256, paper: 6.952}
   G_SF_L: {value: 95.91942842430686, paper: 50.2}
-  G_SE_L: {value: 70.44923299994083, range: [50, 150]}
+  G_SE_L: {value: 51.744826854130224, range: [50, 150]}
   l_off_SF: {value: 0.00029356249771320207, paper: 7.3e-05}
   G_SF_FA: {value: 2.651836004477652, paper: 2.02}
   G_SE_F: {value: 119.30733725463755, paper: 255.199}
-  G_EE_F: {value: 0.686235496700379, range: [0, 7]}
+  G_EE_F: {value: 0.1885409252524598, range: [0, 7]}
   C_EE: {value: 0.9112526328198296, paper: 0.73}
   G_WF_F: {value: 0.9169055548186789}
   C_WF: {value: 0.31615921460195373, paper: 0.2058}
   G_SF_Y: {value: 0.1334998409176128, paper: 0.009}
-  G_SE_Y: {value: 0.14379346521176023, range: [0, 1]}
+  G_SE_Y: {value: 0.2414610788374232, range: [0, 1]}
   G_EF_Y: {value: 0.3562665510283706, paper: 0.017}
-  G_EE_Y: {value: 0.3762741048970557, range: [0, 1]}
+  G_EE_Y: {value: 0.3605477322421536, range: [0, 1]}
   G_EF_L: {value: 151.40519068227607, paper: 543.8}
-  G_EE_L: {value: 351.22796043851247, range: [0, 800]}
+  G_EE_L: {value: 395.02276159583363, range: [0, 800]}
   l_off_EF: {value: 0}
   G_WF_Y: {value: 0.3684404058740928, paper: 0.095}
-  G_WE_Y: {value: 0.18578610225993689, range: [0, 1]}
+  G_WE_Y: {value: 0.21993727679037367, range: [0, 1]}
   S0_IP: {value: 0.034130713157972566}
   S0_BFA: {value: 0.3314956855399266}
   S0_BFP: {value: 0.2165820245018542}
@@ -65,63 +65,64 @@ parameters:
   S0_WE: {value: 0.052505148430151166}
   G_VA_Fplus: {value: 0}
   G_EE_Fplus: {value: 0.24457149334415285}
-  G_stance_L: {value: 16.353285287951277, range: [5, 100]}
+  G_stance_L: {value: 23.817592505053568, range: [5, 100]}
   G_stance_V: {value: 0.3410620229175665}
-  G_stance_Lp: {value: 16.69530654564104, range: [0, 60]}
+  G_stance_Lp: {value: 19.708297521122486, range: [0, 60]}
   G_stance_Vp: {value: 0.3543480905627774}
-  G_swing_L: {value: 8.505581868511674, range: [5, 80]}
-  G_swing_V: {value: 0.5338616740813806, range: [0, 2]}
-  G_tilt_roll: {value: 8.343357035350968, range: [0, 80]}
+  G_swing_L: {value: 5.196607869318996, range: [5, 80]}
+  G_swing_V: {value: 0.21196630091149699, range: [0, 2]}
+  G_tilt_roll: {value: 22.799692008596494, range: [0, 80]}
   G_tilt_pitch: {value: 3.181828936226457}
   swing_onset_rg: {value: 0.3}
-  swing_onset_unload: {value: 0.17303273814736925, range: [0.05, 0.35]}
+  swing_onset_unload: {value: 0.20062283852127236, range: [0.05, 0.35]}
   stance_F_on: {value: 0.05}
   stance_F_off: {value: 0.02}
   force_delay: {value: 0}
   length_delay: {value: 0}
   velocity_filter_tau: {value: 0.01}
   swing_onset_delay: {value: 0.2}
-  swing_onset_unload_timeout: {value: 0.06995809659051672, range: [0.02, 0.15]}
-  lambda_IP: {value: -0.07520348423585027, range: [-0.2, 0]}
-  lambda_BFA: {value: 0.046156250876144334, range: [0, 0.2]}
-  lambda_VA: {value: 0.13815448727224325, range: [0, 0.2]}
-  lambda_BFP: {value: -0.09213253154975617, range: [-0.35, 0.05]}
-  lambda_SF: {value: -0.14074270980989562, range: [-0.2, 0.02]}
-  lambda_SE: {value: 0.026444726039787658, range: [-0.05, 0.2]}
-  lambda_EF: {value: -0.34588802279897624, range: [-0.4, 0]}
-  lambda_EE: {value: 0.038082412717381824, range: [0, 0.4]}
-  lambda_WF: {value: 0.06041719722958161, range: [-0.2, 0.2]}
-  lambda_WE: {value: -0.10031147751015315, range: [-0.2, 0.2]}
-  lambda_stance_IP: {value: -0.025161374784854265, range: [-0.15, 0.15]}
-  lambda_stance_BFA: {value: -0.0584706478051597, range: [-0.2, 0.1]}
-  lambda_stance_BFP: {value: 0.04567751895033978, range: [-0.15, 0.15]}
-  lambda_stance_VA: {value: -0.00021529692960642956, range: [-0.15, 0]}
-  lambda_stance_SF: {value: 0.039277912380576714, range: [-0.15, 0.15]}
-  lambda_stance_SE: {value: 0.042343223196171544, range: [-0.15, 0.15]}
-  lambda_stance_EF: {value: -0.03004263562090164, range: [-0.15, 0.15]}
-  lambda_stance_EE: {value: -0.035691229402708746, range: [-0.15, 0]}
-  lambda_stance_WF: {value: -0.03961653340507073, range: [-0.15, 0.15]}
-  lambda_stance_WE: {value: -0.11992695922866156, range: [-0.15, 0.15]}
+  swing_onset_unload_timeout: {value: 0.04558000558515141, range: [0.02, 0.15]}
+  lambda_IP: {value: -0.08146720224888539, range: [-0.2, 0]}
+  lambda_BFA: {value: 0.027007589587926702, range: [0, 0.2]}
+  lambda_VA: {value: 0.16884428943608987, range: [0, 0.2]}
+  lambda_BFP: {value: -0.07418966239190958, range: [-0.35, 0.05]}
+  lambda_SF: {value: -0.1666543504801041, range: [-0.2, 0.02]}
+  lambda_SE: {value: 0.07123994922875143, range: [-0.05, 0.2]}
+  lambda_EF: {value: -0.36881679405807527, range: [-0.4, 0]}
+  lambda_EE: {value: 0.01150658374117099, range: [0, 0.4]}
+  lambda_WF: {value: -0.002632996004573649, range: [-0.2, 0.2]}
+  lambda_WE: {value: -0.14529663864605036, range: [-0.2, 0.2]}
+  lambda_stance_IP: {value: -0.03288137842369802, range: [-0.15, 0.15]}
+  lambda_stance_BFA: {value: -0.09719222651751072, range: [-0.2, 0.1]}
+  lambda_stance_BFP: {value: 0.03145867440302139, range: [-0.15, 0.15]}
+  lambda_stance_VA: {value: -0.019442891142176358, range: [-0.15, 0]}
+  lambda_stance_SF: {value: 0.0091870590227901, range: [-0.15, 0.15]}
+  lambda_stance_SE: {value: 0.030745940166273404, range: [-0.15, 0.15]}
+  lambda_stance_EF: {value: 0.016303462437205547, range: [-0.15, 0.15]}
+  lambda_stance_EE: {value: -0.05481693532633577, range: [-0.15, 0]}
+  lambda_stance_WF: {value: -0.021430490121775787, range: [-0.15, 0.15]}
+  lambda_stance_WE: {value: -0.1067270156676701, range: [-0.15, 0.15]}
   forelimb_own_load_A: {value: 0.15392471342104178}
-  stance_sweep_H: {value: 0.1171545117127754, range: [0, 0.3]}
-  stance_sweep_F: {value: 0.05094006255241133, range: [0, 0.2]}
-  G_tilt_roll_rate: {value: 3.714502145037866, range: [0, 8]}
+  stance_sweep_H: {value: 0.07185711000501104, range: [0, 0.3]}
+  stance_sweep_F: {value: 0.04319542126375597, range: [0, 0.2]}
+  G_tilt_roll_rate: {value: 2.8527444844783827, range: [0, 8]}
   G_tilt_pitch_rate: {value: 0.06998742085092921}
-  swing_reach_onset: {value: 0.6787016489017261, range: [0.2, 1]}
-  lambda_reach_IP: {value: -0.11124837248517375, range: [-0.35, 0.35]}
-  lambda_reach_BFA: {value: 0.29917181659515807, range: [-0.35, 0.35]}
-  lambda_reach_BFP: {value: -0.018283767451619293, range: [-0.35, 0.35]}
-  lambda_reach_VA: {value: 0.23627296840196002, range: [-0.35, 0.35]}
-  lambda_reach_SF: {value: -0.13729191130326626, range: [-0.35, 0.35]}
-  lambda_reach_SE: {value: 0.11624175942539286, range: [-0.35, 0.35]}
-  lambda_reach_EF: {value: -0.33022773454567256, range: [-0.35, 0.35]}
-  lambda_reach_EE: {value: -0.24024991680398045, range: [-0.35, 0.35]}
-  swing_landing_timeout_H: {value: 0.02424772806800088, range: [0.02, 0.25]}
-  swing_landing_timeout_F: {value: 0.014194212996775516, range: [0, 0.15]}
-  G_VA_Fleg: {value: 0.09849951065945939, range: [0, 2]}
-  G_RG_VA: {value: 0.058632742131640825, range: [0, 1]}
-  pf_stance_drive_H: {value: 0.9386230307879851, range: [0, 1]}
-  pf_stance_drive_F: {value: 0.9810961177512665, range: [0, 1]}
+  swing_reach_onset: {value: 0.6765800854451771, range: [0.2, 1]}
+  lambda_reach_IP: {value: -0.11900481747207606, range: [-0.35, 0.35]}
+  lambda_reach_BFA: {value: 0.15092819607347358, range: [-0.35, 0.35]}
+  lambda_reach_BFP: {value: 0.07870084208405911, range: [-0.35, 0.35]}
+  lambda_reach_VA: {value: -0.16407462475512521, range: [-0.35, 0.35]}
+  lambda_reach_SF: {value: -0.07866254545520912, range: [-0.35, 0.35]}
+  lambda_reach_SE: {value: -0.07287421330717442, range: [-0.35, 0.35]}
+  lambda_reach_EF: {value: -0.21877262496436167, range: [-0.35, 0.35]}
+  lambda_reach_EE: {value: -0.25934004256703636, range: [-0.35, 0.35]}
+  swing_landing_timeout_H: {value: 0.047713123421225245, range: [0.02, 0.25]}
+  swing_landing_timeout_F: {value: 0.012335327434482237, range: [0, 0.15]}
+  G_VA_Fleg: {value: 0.0073387439725918074, range: [0, 2]}
+  G_RG_VA: {value: 0.09669319863776514, range: [0, 1]}
+  pf_stance_drive_H: {value: 0.9014370696453653, range: [0, 1]}
+  pf_stance_drive_F: {value: 0.9104423961576864, range: [0, 1]}
+  G_RG_BFP: {value: 0.007180422489128202, range: [0, 2]}
 options:
   stretch_force_combination: product
   interlimb_force_combination: product
