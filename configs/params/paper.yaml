@@ -154,6 +154,8 @@ parameters:
   swing_onset_early_rg: {value: -0.2}  # rising RG output above which an unloaded leg may swing early, with options.swing_onset_early (ours, issue 17)
   swing_onset_unload_timeout: {value: 0.0}  # s; with options.swing_onset_gate: unload, a requested swing starts after this wait even on a loaded foot (0 = it waits until the burst ends)
   swing_min_airborne: {value: 0.0}  # s; with options.swing_end: burst, a foot that lifted off late in the burst keeps its swing law until it lands or has been this long in the air (0 = off)
+  swing_touchdown_airborne_H: {value: 0.0}  # s; a hind touch-down after a flight this long ends the swing law even during the burst (stance begins at touch-down; 0 = off)
+  swing_touchdown_airborne_F: {value: 0.0}  # s; a forelimb touch-down after a flight this long ends the swing law even during the burst (0 = off)
   swing_landing_timeout_H: {value: 0.1}  # s; with options.swing_landing, a landing hind foot that has not touched down this long after its burst ended gets the stance law (0 = it does not land)
   swing_landing_timeout_F: {value: 0.1}  # s; the same for a landing forefoot
   pf_stance_drive_H: {value: 1.0}  # share of the RG burst a hind leg's PF neurons see before its swing law starts (1 = all, as printed; 0 = as pf_onset: swing_law)

@@ -172,6 +172,9 @@ void validate(const ControllerParams& params) {
   if (params.swing_min_airborne < 0.0) {
     throw std::invalid_argument("swing_min_airborne must not be negative");
   }
+  if (!(params.swing_touchdown_airborne_H >= 0.0) || !(params.swing_touchdown_airborne_F >= 0.0)) {
+    throw std::invalid_argument("swing_touchdown_airborne_H and _F must not be negative");
+  }
   if (!(params.swing_landing_timeout_H >= 0.0) || !(params.swing_landing_timeout_F >= 0.0)) {
     throw std::invalid_argument("swing_landing_timeout_H and _F must not be negative");
   }

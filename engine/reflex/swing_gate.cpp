@@ -15,6 +15,8 @@ SwingGate::SwingGate(const ControllerParams& params, bool early, bool landing, b
       delay_(params.swing_onset_delay),
       unload_timeout_(params.swing_onset_unload_timeout),
       min_airborne_(params.swing_min_airborne),
+      touchdown_airborne_(forelimb ? params.swing_touchdown_airborne_F
+                                   : params.swing_touchdown_airborne_H),
       early_(early),
       early_rg_(params.swing_onset_early_rg),
       landing_timeout_(forelimb ? params.swing_landing_timeout_F : params.swing_landing_timeout_H),
@@ -60,6 +62,15 @@ bool SwingGate::update(bool loaded, double rg_output, double t, double load, boo
   if (in_swing_ && !loaded && !airborne_) {
     airborne_ = true;
     airborne_since_ = t;
+  }
+  // A touch-down after a flight of at least touchdown_airborne_ ends the swing law, burst or not:
+  // the cat's stance begins at touch-down. Without it a hind foot of the trot that lands 60 ms
+  // before its burst ends stays in the swing law, loaded to 37 N, and when the stance law takes
+  // over at the burst's end the paw unloads and slides 6-7 cm forward (docs/results.md).
+  if (touchdown_airborne_ > 0.0 && in_swing_ && loaded && airborne_ &&
+      t - airborne_since_ >= touchdown_airborne_) {
+    in_swing_ = false;
+    landing_ = false;
   }
   if (loaded || !in_swing_) airborne_ = false;
   // With swing_end = burst the burst's end ends the swing, unless the foot lifted off less than

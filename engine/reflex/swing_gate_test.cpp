@@ -124,6 +124,55 @@ TEST(SwingGate, WithoutAMinimumAirborneTimeTheBurstEndEndsALateLiftOff) {
   EXPECT_TRUE(gate.update(false, 0.2, 1.22));  // 20 ms in the air, burst over: stance law
 }
 
+// swing_touchdown_airborne_H: a hind touch-down after at least that long in the air ends the swing
+// law while the burst is still on (without it, the early touch-down above keeps the swing law).
+TEST(SwingGate, ATouchDownAfterTheMinimumFlightEndsTheSwingDuringTheBurst) {
+  ControllerParams p = cpg_params(0.3);
+  p.options.swing_end = SwingEnd::burst;
+  p.swing_touchdown_airborne_H = 0.06;
+  SwingGate gate{p};  // a hind leg's gate
+  EXPECT_TRUE(gate.update(true, 0.0, 1.00));
+  EXPECT_FALSE(gate.update(true, 0.4, 1.01));    // burst begins on a loaded foot
+  EXPECT_FALSE(gate.update(false, 0.5, 1.05));   // lifts off at 1.05 s
+  EXPECT_FALSE(gate.update(true, 0.45, 1.09));   // down after 40 ms: too short, swing kept
+  EXPECT_FALSE(gate.update(false, 0.45, 1.10));  // off again at 1.10 s (the flight restarts)
+  EXPECT_FALSE(gate.update(false, 0.4, 1.15));   // 50 ms in the air
+  EXPECT_TRUE(gate.update(true, 0.4, 1.17));     // down after 70 ms, burst on: stance law
+  EXPECT_TRUE(gate.update(false, 0.35, 1.18));   // a bounce in the burst keeps the stance law
+  EXPECT_TRUE(gate.update(true, 0.1, 1.25));     // the burst ends: no new swing
+  EXPECT_FALSE(gate.update(true, 0.4, 2.00));    // the next burst swings again
+}
+
+TEST(SwingGate, TheTouchDownRuleIsPerLegPair) {
+  ControllerParams p = cpg_params(0.3);
+  p.options.swing_end = SwingEnd::burst;
+  p.swing_touchdown_airborne_H = 0.06;
+  SwingGate forelimb{p, false, false, true};
+  EXPECT_TRUE(forelimb.update(true, 0.0, 1.00));
+  EXPECT_FALSE(forelimb.update(true, 0.4, 1.01));
+  EXPECT_FALSE(forelimb.update(false, 0.5, 1.05));
+  EXPECT_FALSE(forelimb.update(true, 0.4, 1.17));  // _F is 0: the burst still holds the swing
+  p.swing_touchdown_airborne_F = 0.1;
+  SwingGate forelimb_f{p, false, false, true};
+  EXPECT_TRUE(forelimb_f.update(true, 0.0, 1.00));
+  EXPECT_FALSE(forelimb_f.update(true, 0.4, 1.01));
+  EXPECT_FALSE(forelimb_f.update(false, 0.5, 1.05));
+  EXPECT_FALSE(forelimb_f.update(true, 0.4, 1.12));  // 70 ms: under the forelimbs' 0.1 s
+  EXPECT_FALSE(forelimb_f.update(false, 0.4, 1.13));
+  EXPECT_TRUE(forelimb_f.update(true, 0.4, 1.25));  // 120 ms: stance law
+}
+
+TEST(SwingGate, WithoutTheTouchDownRuleAnEarlyTouchDownKeepsTheSwingUntilTheBurstEnds) {
+  ControllerParams p = cpg_params(0.3);
+  p.options.swing_end = SwingEnd::burst;
+  SwingGate gate{p};
+  EXPECT_TRUE(gate.update(true, 0.0, 1.00));
+  EXPECT_FALSE(gate.update(true, 0.4, 1.01));
+  EXPECT_FALSE(gate.update(false, 0.5, 1.05));
+  EXPECT_FALSE(gate.update(true, 0.4, 1.17));  // down after 120 ms, burst on: swing law kept
+  EXPECT_TRUE(gate.update(true, 0.2, 1.20));   // the burst's end ends it
+}
+
 ControllerParams unload_params(double threshold, double unload) {
   ControllerParams p = cpg_params(threshold);
   p.options.swing_onset_gate = SwingOnsetGate::unload;
