@@ -124,16 +124,28 @@ TEST(SwingGate, WithoutAMinimumAirborneTimeTheBurstEndEndsALateLiftOff) {
   EXPECT_TRUE(gate.update(false, 0.2, 1.22));  // 20 ms in the air, burst over: stance law
 }
 
+// A gate (swing_end = burst) whose foot was loaded at 1.00 s, whose burst began at 1.01 s on the
+// loaded foot and which lifted off at 1.05 s.
+SwingGate lifted_at_1_05(const ControllerParams& p, bool forelimb) {
+  SwingGate gate{p, false, false, forelimb};
+  EXPECT_TRUE(gate.update(true, 0.0, 1.00));
+  EXPECT_FALSE(gate.update(true, 0.4, 1.01));   // burst begins on a loaded foot
+  EXPECT_FALSE(gate.update(false, 0.5, 1.05));  // lifts off at 1.05 s
+  return gate;
+}
+
+ControllerParams touchdown_params(double hind, double fore) {
+  ControllerParams p = cpg_params(0.3);
+  p.options.swing_end = SwingEnd::burst;
+  p.swing_touchdown_airborne_H = hind;
+  p.swing_touchdown_airborne_F = fore;
+  return p;
+}
+
 // swing_touchdown_airborne_H: a hind touch-down after at least that long in the air ends the swing
 // law while the burst is still on (without it, the early touch-down above keeps the swing law).
 TEST(SwingGate, ATouchDownAfterTheMinimumFlightEndsTheSwingDuringTheBurst) {
-  ControllerParams p = cpg_params(0.3);
-  p.options.swing_end = SwingEnd::burst;
-  p.swing_touchdown_airborne_H = 0.06;
-  SwingGate gate{p};  // a hind leg's gate
-  EXPECT_TRUE(gate.update(true, 0.0, 1.00));
-  EXPECT_FALSE(gate.update(true, 0.4, 1.01));    // burst begins on a loaded foot
-  EXPECT_FALSE(gate.update(false, 0.5, 1.05));   // lifts off at 1.05 s
+  SwingGate gate = lifted_at_1_05(touchdown_params(0.06, 0.0), false);  // a hind leg
   EXPECT_FALSE(gate.update(true, 0.45, 1.09));   // down after 40 ms: too short, swing kept
   EXPECT_FALSE(gate.update(false, 0.45, 1.10));  // off again at 1.10 s (the flight restarts)
   EXPECT_FALSE(gate.update(false, 0.4, 1.15));   // 50 ms in the air
@@ -144,31 +156,18 @@ TEST(SwingGate, ATouchDownAfterTheMinimumFlightEndsTheSwingDuringTheBurst) {
 }
 
 TEST(SwingGate, TheTouchDownRuleIsPerLegPair) {
-  ControllerParams p = cpg_params(0.3);
-  p.options.swing_end = SwingEnd::burst;
-  p.swing_touchdown_airborne_H = 0.06;
-  SwingGate forelimb{p, false, false, true};
-  EXPECT_TRUE(forelimb.update(true, 0.0, 1.00));
-  EXPECT_FALSE(forelimb.update(true, 0.4, 1.01));
-  EXPECT_FALSE(forelimb.update(false, 0.5, 1.05));
-  EXPECT_FALSE(forelimb.update(true, 0.4, 1.17));  // _F is 0: the burst still holds the swing
-  p.swing_touchdown_airborne_F = 0.1;
-  SwingGate forelimb_f{p, false, false, true};
-  EXPECT_TRUE(forelimb_f.update(true, 0.0, 1.00));
-  EXPECT_FALSE(forelimb_f.update(true, 0.4, 1.01));
-  EXPECT_FALSE(forelimb_f.update(false, 0.5, 1.05));
+  // _H only: a forelimb's burst still holds its swing on the ground.
+  SwingGate forelimb = lifted_at_1_05(touchdown_params(0.06, 0.0), true);
+  EXPECT_FALSE(forelimb.update(true, 0.4, 1.17));
+  // _F 0.1: the forelimb's own minimum flight.
+  SwingGate forelimb_f = lifted_at_1_05(touchdown_params(0.06, 0.1), true);
   EXPECT_FALSE(forelimb_f.update(true, 0.4, 1.12));  // 70 ms: under the forelimbs' 0.1 s
   EXPECT_FALSE(forelimb_f.update(false, 0.4, 1.13));
   EXPECT_TRUE(forelimb_f.update(true, 0.4, 1.25));  // 120 ms: stance law
 }
 
 TEST(SwingGate, WithoutTheTouchDownRuleAnEarlyTouchDownKeepsTheSwingUntilTheBurstEnds) {
-  ControllerParams p = cpg_params(0.3);
-  p.options.swing_end = SwingEnd::burst;
-  SwingGate gate{p};
-  EXPECT_TRUE(gate.update(true, 0.0, 1.00));
-  EXPECT_FALSE(gate.update(true, 0.4, 1.01));
-  EXPECT_FALSE(gate.update(false, 0.5, 1.05));
+  SwingGate gate = lifted_at_1_05(touchdown_params(0.0, 0.0), false);
   EXPECT_FALSE(gate.update(true, 0.4, 1.17));  // down after 120 ms, burst on: swing law kept
   EXPECT_TRUE(gate.update(true, 0.2, 1.20));   // the burst's end ends it
 }
