@@ -202,6 +202,11 @@ TrotMedians trot_medians(const std::vector<sim::Summary>& runs) {
   return m;
 }
 
+// "walks", or how and when the run fell.
+std::string outcome(const sim::Summary& s) {
+  return s.fell ? s.fall_reason + " at " + std::to_string(s.t_stop) : "walks";
+}
+
 TEST(Scenario, TheTrotsContactSolverIsConverged) {
   const int iterations =
       scenarios::load_scenario(kConfigs / "trot.yaml").episode.world.solver_iterations;
@@ -215,13 +220,9 @@ TEST(Scenario, TheTrotsContactSolverIsConverged) {
     with_more.push_back(more);
     const sim::Summary file = run("trot.yaml", start).summary;
     const sim::Summary converged = run("trot.yaml", with_more).summary;
-    EXPECT_EQ(file.fell, converged.fell)
-        << "drop " << drop << ": the solver decides the fall (" << iterations << " iterations: "
-        << (file.fell ? file.fall_reason + " at " + std::to_string(file.t_stop) : "walks") << "; "
-        << 4 * iterations << ": "
-        << (converged.fell ? converged.fall_reason + " at " + std::to_string(converged.t_stop)
-                           : "walks")
-        << ")";
+    EXPECT_EQ(file.fell, converged.fell) << "drop " << drop << ": the solver decides the fall ("
+                                         << iterations << " iterations: " << outcome(file) << "; "
+                                         << 4 * iterations << ": " << outcome(converged) << ")";
     if (file.fell || converged.fell) {
       fell_from += std::string(" ") + drop;
       continue;

@@ -68,10 +68,8 @@ bool SwingGate::update(bool loaded, double rg_output, double t, double load, boo
   // before its burst ends stays in the swing law, loaded to 37 N, and when the stance law takes
   // over at the burst's end the paw unloads and slides 6-7 cm forward (docs/results.md).
   if (touchdown_airborne_ > 0.0 && in_swing_ && loaded && airborne_ &&
-      t - airborne_since_ >= touchdown_airborne_) {
-    in_swing_ = false;
-    landing_ = false;
-  }
+      t - airborne_since_ >= touchdown_airborne_)
+    in_swing_ = false;  // (landing_ is cleared below with every swing's end)
   if (loaded || !in_swing_) airborne_ = false;
   // With swing_end = burst the burst's end ends the swing, unless the foot lifted off less than
   // min_airborne_ ago: a foot that left the ground at the end of its burst is not put down at

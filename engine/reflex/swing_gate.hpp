@@ -9,19 +9,20 @@
 //         > 0 a foot that has been off the ground for less than that when the burst ends keeps
 //         its swing law until it lands or has been that long in the air.
 //         With swing_touchdown_airborne_H (hind leg) or _F (forelimb) > 0 a touch-down after at
-//         least that long in the air ends the swing law at once, whether the burst is over or not
-//         (stance at touch-down). With swing_onset_gate = unload the crossing only requests the
-//         swing: the leg keeps its stance law until its foot load falls below swing_onset_unload
-//         (body weight), and a burst that ends first (output back below swing_onset_rg) drops the
-//         request. With swing_onset_unload_timeout > 0 a request that has waited that long starts
-//         the swing on the loaded foot. With swing_onset_early (forelimbs | all, for the legs it
-//         names) the swing law also starts when the output, rising (the late extensor phase), is
-//         above swing_onset_early_rg and the foot load is below swing_onset_unload, provided the
-//         foot has been loaded since its last swing (so not during the drop at the start); such a
-//         swing ends, as above, only once the burst has come (output above swing_onset_rg) and
-//         gone. With swing_landing naming the leg, a swing law whose burst is over while the foot
-//         is in the air does not end with the burst (whatever swing_end): the leg lands. The
-//         landing lasts until the foot is loaded, or until swing_landing_timeout_H (hind leg) or _F
+//         least that long in the air ends the swing law at once, burst over or not.
+//         With swing_onset_gate = unload the crossing only requests the swing: the leg keeps its
+//         stance law until its foot load falls below swing_onset_unload (body weight), and a burst
+//         that ends first (output back below swing_onset_rg) drops the request. With
+//         swing_onset_unload_timeout > 0 a request that has waited that long starts the swing on
+//         the loaded foot.
+//         With swing_onset_early (forelimbs | all, for the legs it names) the swing law also
+//         starts when the output, rising (the late extensor phase), is above swing_onset_early_rg
+//         and the foot load is below swing_onset_unload, provided the foot has been loaded since
+//         its last swing (so not during the drop at the start); such a swing ends, as above, only
+//         once the burst has come (output above swing_onset_rg) and gone.
+//         With swing_landing naming the leg, a swing law whose burst is over while the foot is in
+//         the air does not end with the burst (whatever swing_end): the leg lands. The landing
+//         lasts until the foot is loaded, or until swing_landing_timeout_H (hind leg) or _F
 //         (forelimb) after the burst's end; a timeout of 0 means the leg does not land, so a search
 //         can take the landing away continuously (a caller without a clock gets no timeout).
 //         landing() tells the reflex laws, which hold the reach set points while it lasts.
