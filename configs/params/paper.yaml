@@ -148,6 +148,7 @@ parameters:
   G_RG_VA: {value: 0.0}         # VA stance drive + G max(0, -rg_output): the RG extensor phase
   G_RG_EE: {value: 0.0}         # EE stance drive, the same
   G_tilt_pitch_rate: {value: 0.0}  # s/rad; and per rad/s of girdle drop
+  G_heave_rate: {value: 0.0}    # s/m; VA/EE + G x the torso's downward velocity (0 = off)
   swing_onset_rg: {value: 0.0}  # RG output that starts a swing with options.swing_onset: cpg
   swing_onset_delay: {value: 0.0}  # s; no CPG-started swing before this time
   swing_onset_unload: {value: 0.1}  # body weight; with options.swing_onset_gate: unload, a CPG swing waits for the foot load to fall below this

@@ -29,6 +29,7 @@ struct HindlimbInputs {
   double girdle_drop = 0.0;      // [rad] torso pitch that lowers this leg's girdle
   double side_drop_rate = 0.0;   // [rad/s] d/dt side_drop
   double girdle_drop_rate = 0.0;  // [rad/s] d/dt girdle_drop
+  double sink_rate = 0.0;         // [m/s] the torso's downward velocity (G_heave_rate)
 };
 
 // Eqs 8-11. Uses params as given (call resolve_shared_rows first for tied Table I rows).

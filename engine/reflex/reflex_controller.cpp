@@ -53,6 +53,7 @@ void fill_limb_inputs(LimbInputs& in, int leg, const std::array<double, kNumLegs
   in.side_drop_rate = side_sign * inputs.torso_roll_rate;
   in.girdle_drop = girdle_sign * inputs.torso_pitch;
   in.girdle_drop_rate = girdle_sign * inputs.torso_pitch_rate;
+  in.sink_rate = inputs.torso_sink_rate;
 }
 
 }  // namespace

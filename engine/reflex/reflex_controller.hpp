@@ -45,6 +45,7 @@ struct ReflexInputs {
   double torso_pitch = 0.0;       // [rad] about y (left); + lowers the nose
   double torso_roll_rate = 0.0;   // [rad/s]
   double torso_pitch_rate = 0.0;  // [rad/s]
+  double torso_sink_rate = 0.0;   // [m/s] the torso's downward velocity, -v_z (G_heave_rate)
 };
 
 class ReflexController {

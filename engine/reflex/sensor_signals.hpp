@@ -68,14 +68,15 @@ inline bool in_swing_reach(double swing_progress, const ControllerParams& params
   return swing_progress > params.swing_reach_onset;
 }
 // The vestibular support term of VA / EE in stance: G_tilt_roll side_drop + G_tilt_roll_rate
-// side_drop_rate + G_tilt_pitch girdle_drop + G_tilt_pitch_rate girdle_drop_rate, for any limb
-// inputs with those four fields.
+// side_drop_rate + G_tilt_pitch girdle_drop + G_tilt_pitch_rate girdle_drop_rate + G_heave_rate
+// sink_rate, for any limb inputs with those five fields.
 template <class LimbInputs>
 double vestibular_feedback(const LimbInputs& in, const ControllerParams& p) {
   const bool low_only = p.options.vestibular_side == VestibularSide::low;
   const auto part = [low_only](double x) { return low_only ? std::max(0.0, x) : x; };
   return part(p.G_tilt_roll * in.side_drop) + part(p.G_tilt_roll_rate * in.side_drop_rate) +
-         part(p.G_tilt_pitch * in.girdle_drop) + part(p.G_tilt_pitch_rate * in.girdle_drop_rate);
+         part(p.G_tilt_pitch * in.girdle_drop) + part(p.G_tilt_pitch_rate * in.girdle_drop_rate) +
+         part(p.G_heave_rate * in.sink_rate);
 }
 
 // Clips a stimulation to the muscle's valid range [kMinStimulation, kMaxStimulation];

@@ -1,6 +1,6 @@
 // The support feedback added to the stance laws (G_VA_Fplus, G_VA_Fleg, G_EE_Fplus, G_stance_*,
-// G_tilt_*): each term checked against a hand computation, and 0 gains leave the printed laws
-// untouched.
+// G_tilt_*, G_heave_rate): each term checked against a hand computation, and 0 gains leave the
+// printed laws untouched.
 #include <gtest/gtest.h>
 
 #include "engine/reflex/forelimb_reflex.hpp"
@@ -440,6 +440,37 @@ TEST(SupportFeedback, ControllerRoutesAttitudeRatesLikeTheAngles) {
   EXPECT_NEAR(s[flat_muscle_index(kRF, fore::EE)], 0.2, kTol);
   EXPECT_NEAR(s[flat_muscle_index(kLH, hind::VA)], kMinStimulation, kTol);
   EXPECT_NEAR(s[flat_muscle_index(kRH, hind::VA)], 0.4, kTol);
+}
+
+// The heave reflex: every stance leg's VA / EE gets + G x the torso's downward velocity, the same
+// for all four (it is the whole body that sinks), both signs unless vestibular_side = low; the
+// swing laws do not see it.
+TEST(SupportFeedback, HeaveReflexDrivesEveryStanceExtensorWhileTheBodySinks) {
+  ControllerParams p = quiet_params();
+  p.G_heave_rate = 2.0;  // s/m
+  ReflexInputs in = standing_inputs(100.0);
+  in.torso_sink_rate = 0.1;  // m/s downward
+  auto s = ReflexController(p, 40.0, 0.001).step(in);
+  // 0.1 + 2 * 0.1 = 0.3 in EE (forelimbs) and VA (hindlimbs); the other muscles keep S0.
+  for (int leg : {kLF, kRF}) EXPECT_NEAR(s[flat_muscle_index(leg, fore::EE)], 0.3, kTol);
+  for (int leg : {kLH, kRH}) EXPECT_NEAR(s[flat_muscle_index(leg, hind::VA)], 0.3, kTol);
+  EXPECT_NEAR(s[flat_muscle_index(kLH, hind::BFA)], 0.1, kTol);
+  EXPECT_NEAR(s[flat_muscle_index(kLF, fore::SE)], 0.1, kTol);
+  // Rising at 0.03 m/s: 0.1 - 2 * 0.03 = 0.04; with vestibular_side = low the rise adds nothing.
+  in.torso_sink_rate = -0.03;
+  s = ReflexController(p, 40.0, 0.001).step(in);
+  EXPECT_NEAR(s[flat_muscle_index(kRH, hind::VA)], 0.04, kTol);
+  p.options.vestibular_side = VestibularSide::low;
+  s = ReflexController(p, 40.0, 0.001).step(in);
+  EXPECT_NEAR(s[flat_muscle_index(kRH, hind::VA)], 0.1, kTol);
+  // A leg in its swing law: eq 14 and the forelimb swing laws, no heave term.
+  in.torso_sink_rate = 0.1;
+  in.stance = {false, false, false, false};
+  ControllerParams no_heave = p;
+  no_heave.G_heave_rate = 0.0;
+  const auto swing = ReflexController(p, 40.0, 0.001).step(in);
+  const auto swing0 = ReflexController(no_heave, 40.0, 0.001).step(in);
+  for (int m = 0; m < kNumMuscles; ++m) EXPECT_NEAR(swing[m], swing0[m], kTol);
 }
 
 // The RG extensor drive: only the extensor phase (rg_output < 0) adds, only to VA and EE, only in

@@ -67,6 +67,7 @@ void ReflexCpgController::compute_stimulations(const body::Sensors& sensors, dou
   have_attitude_ = true;
   inputs_.torso_roll = sensors.torso_roll;
   inputs_.torso_pitch = sensors.torso_pitch;
+  inputs_.torso_sink_rate = -sensors.torso_velocity[2];
   for (int i = 0; i < muscle::kNumMuscles; ++i) {
     inputs_.fibre_length[i] = muscles().l_ce(i);
     inputs_.muscle_force[i] = muscles().force(i);
