@@ -149,6 +149,7 @@ parameters:
   G_RG_EE: {value: 0.0}         # EE stance drive, the same
   G_tilt_pitch_rate: {value: 0.0}  # s/rad; and per rad/s of girdle drop
   G_heave_rate: {value: 0.0}    # s/m; VA/EE + G x the torso's downward velocity (0 = off)
+  heave_drive_slope: {value: 0.0}  # G_heave_rate x max(0, 1 + slope (drive - 1)); 0 = the same gain at every drive
   swing_onset_rg: {value: 0.0}  # RG output that starts a swing with options.swing_onset: cpg
   swing_onset_delay: {value: 0.0}  # s; no CPG-started swing before this time
   swing_onset_unload: {value: 0.1}  # body weight; with options.swing_onset_gate: unload, a CPG swing waits for the foot load to fall below this

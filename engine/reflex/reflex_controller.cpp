@@ -24,7 +24,7 @@ void fill_limb_inputs(LimbInputs& in, int leg, const std::array<double, kNumLegs
                       const std::array<double, kNumMuscles>& length,
                       const std::array<double, kNumMuscles>& own_force,
                       const std::array<double, kNumMuscles>& velocity, const ReflexInputs& inputs,
-                      double own_share_A = 0.0) {
+                      double heave_scale, double own_share_A = 0.0) {
   const NeighbourLegs other = neighbour_legs(leg);
   in.F_leg = force[leg];
   // F^A: the A leg's load blended with the leg's own (own_share_A > 0: forelimbs only). A share of
@@ -53,7 +53,9 @@ void fill_limb_inputs(LimbInputs& in, int leg, const std::array<double, kNumLegs
   in.side_drop_rate = side_sign * inputs.torso_roll_rate;
   in.girdle_drop = girdle_sign * inputs.torso_pitch;
   in.girdle_drop_rate = girdle_sign * inputs.torso_pitch_rate;
-  in.sink_rate = inputs.torso_sink_rate;
+  // The heave gain is G_heave_rate x heave_scale (heave_drive_scale); scaling the signal it
+  // multiplies is the same product and keeps vestibular_feedback one sum of gain x signal.
+  in.sink_rate = heave_scale * inputs.torso_sink_rate;
 }
 
 }  // namespace
@@ -106,6 +108,7 @@ std::array<double, kNumMuscles> ReflexController::step(const ReflexInputs& input
     velocity[m] = velocity_delays_[m].push(velocity_filters_[m].step(inputs.fibre_velocity[m]));
   }
 
+  const double heave_scale = heave_drive_scale(inputs.descending_drive, params_);
   std::array<double, kNumMuscles> stimulation{};
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const int first = first_muscle(leg);
@@ -113,7 +116,7 @@ std::array<double, kNumMuscles> ReflexController::step(const ReflexInputs& input
       ForelimbInputs in;
       // options.forelimb_force_A = own: the forelimb's F^A is its own load; otherwise the share
       // forelimb_own_load_A of it (0 = the other forelimb's load only).
-      fill_limb_inputs(in, leg, force, length, own_force, velocity, inputs,
+      fill_limb_inputs(in, leg, force, length, own_force, velocity, inputs, heave_scale,
                        params_.options.forelimb_force_A == ForelimbForceA::own
                            ? 1.0
                            : params_.forelimb_own_load_A);
@@ -122,7 +125,7 @@ std::array<double, kNumMuscles> ReflexController::step(const ReflexInputs& input
       for (int m = 0; m < kForelimbMuscles; ++m) stimulation[first + m] = s[m];
     } else {
       HindlimbInputs in;
-      fill_limb_inputs(in, leg, force, length, own_force, velocity, inputs);
+      fill_limb_inputs(in, leg, force, length, own_force, velocity, inputs, heave_scale);
       in.rg_flexor = std::max(0.0, inputs.rg_output[leg]);
       const auto s = inputs.stance[leg] ? hindlimb_stance_stimulation(in, params_)
                                         : hindlimb_swing_stimulation(in, params_);

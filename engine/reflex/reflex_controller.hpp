@@ -46,6 +46,7 @@ struct ReflexInputs {
   double torso_roll_rate = 0.0;   // [rad/s]
   double torso_pitch_rate = 0.0;  // [rad/s]
   double torso_sink_rate = 0.0;   // [m/s] the torso's downward velocity, -v_z (G_heave_rate)
+  double descending_drive = 1.0;  // [-] the RG's tonic drive c, the CPG input (heave_drive_slope)
 };
 
 class ReflexController {

@@ -67,6 +67,11 @@ double swing_set_point_feedback(double fibre_length, double optimal_length, doub
 inline bool in_swing_reach(double swing_progress, const ControllerParams& params) {
   return swing_progress > params.swing_reach_onset;
 }
+// The factor on the heave reflex's gain at the CPG's descending drive c: max(0, 1 +
+// heave_drive_slope (c - 1)); 1 at c = 1 and at every drive with heave_drive_slope = 0.
+inline double heave_drive_scale(double drive, const ControllerParams& p) {
+  return std::max(0.0, 1.0 + p.heave_drive_slope * (drive - 1.0));
+}
 // The vestibular support term of VA / EE in stance: G_tilt_roll side_drop + G_tilt_roll_rate
 // side_drop_rate + G_tilt_pitch girdle_drop + G_tilt_pitch_rate girdle_drop_rate + G_heave_rate
 // sink_rate, for any limb inputs with those five fields.

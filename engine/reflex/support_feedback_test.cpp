@@ -473,6 +473,33 @@ TEST(SupportFeedback, HeaveReflexDrivesEveryStanceExtensorWhileTheBodySinks) {
   for (int m = 0; m < kNumMuscles; ++m) EXPECT_NEAR(swing[m], swing0[m], kTol);
 }
 
+// The heave reflex's gain follows the CPG's descending drive c: G_heave_rate x max(0, 1 +
+// heave_drive_slope (c - 1)), so at c = 1, or with the slope 0, it is G_heave_rate itself.
+TEST(SupportFeedback, HeaveGainGrowsWithTheDescendingDriveAndNeverTurnsNegative) {
+  ControllerParams p = quiet_params();
+  p.G_heave_rate = 2.0;  // s/m
+  p.heave_drive_slope = 3.0;
+  ReflexInputs in = standing_inputs(100.0);
+  in.torso_sink_rate = 0.1;  // m/s downward
+  const auto va_at_drive = [&](double drive) {
+    in.descending_drive = drive;
+    return ReflexController(p, 40.0, 0.001).step(in)[flat_muscle_index(kLH, hind::VA)];
+  };
+  // c = 1: 0.1 + 2 * 0.1 = 0.3, as without the slope.
+  EXPECT_NEAR(va_at_drive(1.0), 0.3, kTol);
+  // c = 1.2: the factor 1 + 3 * 0.2 = 1.6, so 0.1 + 2 * 1.6 * 0.1 = 0.42 (EE the same).
+  EXPECT_NEAR(va_at_drive(1.2), 0.42, kTol);
+  EXPECT_NEAR(ReflexController(p, 40.0, 0.001).step(in)[flat_muscle_index(kRF, fore::EE)], 0.42,
+              kTol);
+  // c = 0.8: 1 - 0.6 = 0.4, so 0.1 + 2 * 0.4 * 0.1 = 0.18; c = 0.6: 1 - 1.2 < 0, clamped to no
+  // heave reflex at all (S0 = 0.1), not a reversed one.
+  EXPECT_NEAR(va_at_drive(0.8), 0.18, kTol);
+  EXPECT_NEAR(va_at_drive(0.6), 0.1, kTol);
+  // Slope 0: the drive does not matter.
+  p.heave_drive_slope = 0.0;
+  EXPECT_NEAR(va_at_drive(0.6), 0.3, kTol);
+}
+
 // The RG extensor drive: only the extensor phase (rg_output < 0) adds, only to VA and EE, only in
 // the stance law, through the controller's routing of each leg's RG output.
 TEST(SupportFeedback, RgExtensorDriveAddsInTheExtensorPhaseOnly) {

@@ -26,6 +26,7 @@ ReflexCpgController::ReflexCpgController(muscle::MuscleSetSpec muscles, const Re
     inputs_.optimal_length[i] = this->muscles().spec().muscles[i].params.l_opt;
     inputs_.max_force[i] = this->muscles().spec().muscles[i].params.f_max;
   }
+  inputs_.descending_drive = spec.rhythm.neuron.c;
 }
 
 void ReflexCpgController::reset_controller(const body::Sensors&) {
